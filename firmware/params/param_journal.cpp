@@ -43,16 +43,16 @@ bool ParamJournal::configure(const JournalConfig& config) {
     const hal::FlashGeometry g = flash_.geometry();
     if (g.program_unit == 0 || g.sector_bytes == 0 || g.sector_bytes % g.program_unit != 0) return false;
     if (std::uint32_t{config.first_sector} + 2 > g.sector_count) return false;
-    if (config.payload_bytes == 0 || config.erase_timeout_ms == 0 || config.program_timeout_ms == 0) return false;
-    const std::uint32_t raw = static_cast<std::uint32_t>(kJournalRecordOverheadBytes) + config.payload_bytes;
-    const std::uint32_t record = (raw + g.program_unit - 1) / g.program_unit * g.program_unit;
-    if (record > kJournalMaxRecordBytes || record > g.sector_bytes) return false;
+    if (config.max_payload_bytes == 0 || config.erase_timeout_ms == 0 || config.program_timeout_ms == 0) return false;
+    const std::uint32_t raw = static_cast<std::uint32_t>(kJournalRecordOverheadBytes) + config.max_payload_bytes;
+    const std::uint32_t slot = (raw + g.program_unit - 1) / g.program_unit * g.program_unit;
+    if (slot > kJournalMaxRecordBytes || slot > g.sector_bytes) return false;
     if (phase_ != Phase::Idle) return false;
     config_ = config;
     program_unit_ = g.program_unit;
     sector_bytes_ = g.sector_bytes;
-    record_bytes_ = record;
-    slots_ = g.sector_bytes / record;
+    slot_bytes_ = slot;
+    slots_ = g.sector_bytes / slot;
     configured_ = true;
     loaded_ = false;
     status_ = {};
@@ -60,35 +60,37 @@ bool ParamJournal::configure(const JournalConfig& config) {
 }
 
 std::uint32_t ParamJournal::slot_offset(std::uint8_t sector_index, std::uint32_t slot) const {
-    return (std::uint32_t{config_.first_sector} + sector_index) * sector_bytes_ + slot * record_bytes_;
+    return (std::uint32_t{config_.first_sector} + sector_index) * sector_bytes_ + slot * slot_bytes_;
 }
 
-bool ParamJournal::record_valid(std::span<const std::uint8_t> record, std::uint32_t& sequence) const {
-    codec::ByteReader r(record);
-    if (r.u16() != kRecordMagic) return false;
+std::size_t ParamJournal::record_valid(std::span<const std::uint8_t> slot, std::uint32_t& sequence) const {
+    codec::ByteReader r(slot);
+    if (r.u16() != kRecordMagic) return 0;
     sequence = r.u32();
-    if (r.u16() != config_.payload_bytes) return false;
-    const std::size_t crc_at = kJournalRecordOverheadBytes - 2 + config_.payload_bytes;
-    const auto stored = static_cast<std::uint16_t>((record[crc_at] << 8) | record[crc_at + 1]);
-    return codec::crc16_ccitt_false(record.first(crc_at)) == stored;
+    const std::size_t length = r.u16();
+    if (length == 0 || length > config_.max_payload_bytes) return 0;
+    const std::size_t crc_at = kJournalRecordOverheadBytes - 2 + length;
+    const auto stored = static_cast<std::uint16_t>((slot[crc_at] << 8) | slot[crc_at + 1]);
+    return codec::crc16_ccitt_false(slot.first(crc_at)) == stored ? length : 0;
 }
 
-JournalLoad ParamJournal::load(std::span<std::uint8_t> out) {
+JournalLoad ParamJournal::load(std::span<std::uint8_t> out, std::size_t& size) {
+    size = 0;
     if (!configured_) return JournalLoad::NotConfigured;
     if (phase_ != Phase::Idle) return JournalLoad::Busy;
-    if (out.size() < config_.payload_bytes) return JournalLoad::TooSmall;
+    if (out.size() < config_.max_payload_bytes) return JournalLoad::TooSmall;
     loaded_ = false;
     status_.have_record = false;
     status_.counters.valid_records_seen = 0;
     status_.counters.damaged_slots_seen = 0;
-    const auto record = std::span<std::uint8_t>(record_).first(record_bytes_);
+    const auto slot_bytes = std::span<std::uint8_t>(record_).first(slot_bytes_);
     std::uint32_t best = 0;
     for (std::uint8_t s = 0; s < 2; ++s) {
         sectors_[s] = {};
         for (std::uint32_t slot = 0; slot < slots_; ++slot) {
             bool blank = false;
-            auto st = flash_.blank_check(slot_offset(s, slot), record_bytes_, blank);
-            if (st == hal::FlashStatus::Ok && !blank) st = flash_.read(slot_offset(s, slot), record);
+            auto st = flash_.blank_check(slot_offset(s, slot), slot_bytes_, blank);
+            if (st == hal::FlashStatus::Ok && !blank) st = flash_.read(slot_offset(s, slot), slot_bytes);
             if (st != hal::FlashStatus::Ok) {
                 status_.last_flash = st;
                 return JournalLoad::FlashError;
@@ -96,7 +98,21 @@ JournalLoad ParamJournal::load(std::span<std::uint8_t> out) {
             if (blank) continue;
             sectors_[s].end_slot = slot + 1;
             std::uint32_t sequence = 0;
-            if (!record_valid(record, sequence)) {
+            std::size_t length = record_valid(slot_bytes, sequence);
+            if (length != 0) {
+                // Programmed in ascending order: a blank last unit means the record never
+                // finished, whatever its erased cells happened to read as.
+                const std::uint32_t last_unit =
+                    static_cast<std::uint32_t>((kJournalRecordOverheadBytes + length - 1) / program_unit_);
+                bool tail_blank = false;
+                st = flash_.blank_check(slot_offset(s, slot) + last_unit * program_unit_, program_unit_, tail_blank);
+                if (st != hal::FlashStatus::Ok) {
+                    status_.last_flash = st;
+                    return JournalLoad::FlashError;
+                }
+                if (tail_blank) length = 0;
+            }
+            if (length == 0) {
                 ++status_.counters.damaged_slots_seen;
                 continue;
             }
@@ -105,7 +121,8 @@ JournalLoad ParamJournal::load(std::span<std::uint8_t> out) {
             best = sequence;
             newest_sector_ = s;
             status_.have_record = true;
-            std::copy_n(record.begin() + (kJournalRecordOverheadBytes - 2), config_.payload_bytes, out.begin());
+            std::copy_n(slot_bytes.begin() + (kJournalRecordOverheadBytes - 2), length, out.begin());
+            size = length;
         }
     }
     status_.sequence = best;
@@ -115,19 +132,20 @@ JournalLoad ParamJournal::load(std::span<std::uint8_t> out) {
 
 void ParamJournal::build_record(std::span<const std::uint8_t> payload, std::uint32_t sequence) {
     std::fill(record_.begin(), record_.end(), std::uint8_t{0xFF});
-    codec::ByteWriter w(std::span<std::uint8_t>(record_).first(record_bytes_));
+    codec::ByteWriter w(std::span<std::uint8_t>(record_).first(slot_bytes_));
     w.u16(kRecordMagic);
     w.u32(sequence);
     w.u16(static_cast<std::uint16_t>(payload.size()));
     for (const std::uint8_t b : payload) w.u8(b);
     w.u16(codec::crc16_ccitt_false(w.written()));
+    record_units_ = static_cast<std::uint32_t>((w.size() + program_unit_ - 1) / program_unit_);
 }
 
 JournalError ParamJournal::begin_store(std::span<const std::uint8_t> payload, hal::Micros now_us) {
     if (!configured_) return JournalError::NotConfigured;
     if (!loaded_) return JournalError::NotLoaded;
     if (phase_ != Phase::Idle) return JournalError::Busy;
-    if (payload.size() != config_.payload_bytes) return JournalError::WrongSize;
+    if (payload.empty() || payload.size() > config_.max_payload_bytes) return JournalError::WrongSize;
     target_sequence_ = status_.have_record ? status_.sequence + 1 : 1;
     build_record(payload, target_sequence_);
     status_.busy = true;
@@ -179,7 +197,7 @@ void ParamJournal::step(hal::Micros now_us) {
         start_unit(now_us);
         return;
     }
-    if (++unit_ < record_bytes_ / program_unit_) {
+    if (++unit_ < record_units_) {
         start_unit(now_us);
         return;
     }
@@ -188,8 +206,9 @@ void ParamJournal::step(hal::Micros now_us) {
 
 void ParamJournal::finish() {
     std::array<std::uint8_t, kVerifyChunk> chunk{};
-    for (std::uint32_t at = 0; at < record_bytes_; at += kVerifyChunk) {
-        const std::uint32_t n = std::min<std::uint32_t>(kVerifyChunk, record_bytes_ - at);
+    const std::uint32_t record_bytes = record_units_ * program_unit_;
+    for (std::uint32_t at = 0; at < record_bytes; at += kVerifyChunk) {
+        const std::uint32_t n = std::min<std::uint32_t>(kVerifyChunk, record_bytes - at);
         const auto part = std::span<std::uint8_t>(chunk).first(n);
         const auto st = flash_.read(slot_offset(target_sector_, target_slot_) + at, part);
         if (st != hal::FlashStatus::Ok) {

@@ -1,5 +1,5 @@
 #pragma once
-// A power-loss-safe store for one fixed-size block (the robot's parameters) on
+// A power-loss-safe store for one block of up to max_payload_bytes (the robot's parameters) on
 // sector flash: records are appended to one of two sectors; when it is full the
 // other is erased and used. Each record carries a sequence number and a CRC, and
 // load() takes the newest record that checks, so a power cut at any moment leaves
@@ -9,7 +9,8 @@
 // once it has been read back. Erase and program are stepped from the 1 kHz loop
 // (one flash operation at a time, with timeouts), so storing never stalls control.
 //
-// Record, big-endian, padded with 0xFF to whole program units:
+// Each record sits in a fixed-size slot (room for the largest payload) and is
+// programmed up to its last byte, padded with 0xFF to whole program units; big-endian:
 //   magic u16 "PJ" | sequence u32 | payload length u16 | payload | CRC-16 (over all before it)
 #include <array>
 #include <cstdint>
@@ -25,7 +26,7 @@ inline constexpr std::size_t kJournalRecordOverheadBytes = 2 + 4 + 2 + 2;
 
 struct JournalConfig {
     std::uint8_t first_sector = 0;  // the journal owns first_sector and first_sector + 1
-    std::uint32_t payload_bytes = 0;
+    std::uint32_t max_payload_bytes = 0;
     std::uint32_t erase_timeout_ms = 1000;  // data flash block erase: tens to hundreds of ms
     std::uint32_t program_timeout_ms = 20;  // one program unit: well under a millisecond
 };
@@ -37,7 +38,7 @@ enum class JournalError : std::uint8_t {
     NotConfigured,
     NotLoaded,     // load() must have scanned the flash first
     Busy,          // a store is in progress
-    WrongSize,     // payload is not payload_bytes long
+    WrongSize,     // payload empty or longer than max_payload_bytes
     Timeout,       // the flash did not finish in time (aborted)
     FlashError,    // the flash refused or failed an operation (see last_flash)
     VerifyFailed,  // the record read back differs
@@ -70,8 +71,9 @@ class ParamJournal {
     // False if the flash cannot hold two sectors from first_sector or a record does
     // not fit one sector.
     [[nodiscard]] bool configure(const JournalConfig& config);
-    // Scans both sectors; copies the newest valid payload to `out` (payload_bytes).
-    [[nodiscard]] JournalLoad load(std::span<std::uint8_t> out);
+    // Scans both sectors; copies the newest valid payload to `out` (room for
+    // max_payload_bytes) and its length to `size`.
+    [[nodiscard]] JournalLoad load(std::span<std::uint8_t> out, std::size_t& size);
     // Starts storing `payload`; the work happens in step(). The previous block stays
     // the loaded one until this record is committed.
     [[nodiscard]] JournalError begin_store(std::span<const std::uint8_t> payload, hal::Micros now_us);
@@ -88,7 +90,8 @@ class ParamJournal {
     };
 
     [[nodiscard]] std::uint32_t slot_offset(std::uint8_t sector_index, std::uint32_t slot) const;
-    [[nodiscard]] bool record_valid(std::span<const std::uint8_t> record, std::uint32_t& sequence) const;
+    // The payload length of a valid record, 0 if the slot holds none.
+    [[nodiscard]] std::size_t record_valid(std::span<const std::uint8_t> slot, std::uint32_t& sequence) const;
     void build_record(std::span<const std::uint8_t> payload, std::uint32_t sequence);
     void start_unit(hal::Micros now_us);
     void finish();
@@ -98,7 +101,8 @@ class ParamJournal {
     JournalConfig config_{};
     bool configured_ = false;
     bool loaded_ = false;
-    std::uint32_t record_bytes_ = 0;
+    std::uint32_t slot_bytes_ = 0;
+    std::uint32_t record_units_ = 0;  // program units of the record being stored
     std::uint32_t program_unit_ = 0;
     std::uint32_t sector_bytes_ = 0;
     std::uint32_t slots_ = 0;

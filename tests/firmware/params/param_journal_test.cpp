@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "rd/codec/crc16.hpp"
 #include "rd/hal/doubles/fake_param_flash.hpp"
 
 using rd::fw::JournalConfig;
@@ -30,7 +31,7 @@ std::vector<std::uint8_t> payload(std::uint32_t version) {
 JournalConfig config(std::uint8_t first_sector = 0) {
     JournalConfig c{};
     c.first_sector = first_sector;
-    c.payload_bytes = kPayload;
+    c.max_payload_bytes = kPayload;
     return c;
 }
 
@@ -41,7 +42,10 @@ struct Session {
     }
     JournalLoad load(std::vector<std::uint8_t>& out) {
         out.assign(kPayload, 0);
-        return journal.load(out);
+        std::size_t size = 0;
+        const JournalLoad result = journal.load(out, size);
+        out.resize(size);
+        return result;
     }
     JournalError store(const std::vector<std::uint8_t>& p, std::uint32_t max_steps = 10000) {
         const JournalError started = journal.begin_store(p, now_us);
@@ -142,7 +146,9 @@ TEST(ParamJournal, StoringIsSteppedAndRefusesOverlap) {
     CHECK(s.journal.status().busy);
     LONGS_EQUAL(0, flash.programs());  // erase first: nothing programmed on the first call
     CHECK(s.journal.begin_store(payload(2), 0) == JournalError::Busy);
-    CHECK(s.journal.load(out) == JournalLoad::Busy);
+    std::vector<std::uint8_t> buffer(kPayload);
+    std::size_t size = 0;
+    CHECK(s.journal.load(buffer, size) == JournalLoad::Busy);
     std::uint32_t steps = 0;
     rd::hal::Micros now = 0;
     while (s.journal.status().busy && steps < 1000) {
@@ -164,12 +170,14 @@ TEST(ParamJournal, StoreNeedsLoadAndTheConfiguredSize) {
     CHECK(s.journal.begin_store(payload(1), 0) == JournalError::NotLoaded);
     std::vector<std::uint8_t> out;
     CHECK(s.load(out) == JournalLoad::Empty);
-    std::vector<std::uint8_t> short_payload(kPayload - 1, 0);
-    CHECK(s.journal.begin_store(short_payload, 0) == JournalError::WrongSize);
+    std::vector<std::uint8_t> long_payload(kPayload + 1, 0);
+    CHECK(s.journal.begin_store(long_payload, 0) == JournalError::WrongSize);
+    CHECK(s.journal.begin_store({}, 0) == JournalError::WrongSize);
     std::vector<std::uint8_t> tiny(kPayload - 1, 0);
-    CHECK(s.journal.load(tiny) == JournalLoad::TooSmall);
+    std::size_t size = 0;
+    CHECK(s.journal.load(tiny, size) == JournalLoad::TooSmall);
     ParamJournal unconfigured(flash);
-    CHECK(unconfigured.load(out) == JournalLoad::NotConfigured);
+    CHECK(unconfigured.load(tiny, size) == JournalLoad::NotConfigured);
     CHECK(unconfigured.begin_store(payload(1), 0) == JournalError::NotConfigured);
 }
 
@@ -180,11 +188,11 @@ TEST(ParamJournal, ConfigurationsThatCannotWorkAreRefused) {
     CHECK_FALSE(j.configure(c));
     c = config(2);
     CHECK(j.configure(c));
-    c.payload_bytes = 0;
+    c.max_payload_bytes = 0;
     CHECK_FALSE(j.configure(c));
-    c.payload_bytes = 375;  // record 392 B: above the journal's 384 B buffer
+    c.max_payload_bytes = 375;  // record 392 B: above the journal's 384 B buffer
     CHECK_FALSE(j.configure(c));
-    c.payload_bytes = 374;  // record 384 B: one slot per 512 B sector still works
+    c.max_payload_bytes = 374;  // record 384 B: one slot per 512 B sector still works
     CHECK(j.configure(c));
     LONGS_EQUAL(1, j.slots_per_sector());
     FakeParamFlash tiny_sectors(FlashGeometry{256, 4, 8});
@@ -207,6 +215,53 @@ TEST(ParamJournal, OnlyItsOwnTwoSectorsAreTouched) {
     for (std::uint32_t off = 3 * 512; off < 4 * 512; off += 8) CHECK(flash.unit_blank(off));
     CHECK(reboot_load(flash, out, 1) == JournalLoad::Ok);
     CHECK(out == payload(40));
+}
+
+TEST(ParamJournal, PayloadsOfAnyLengthUpToTheSlot) {
+    FakeParamFlash flash(kSmallSectors);
+    Session s(flash);
+    std::vector<std::uint8_t> out;
+    CHECK(s.load(out) == JournalLoad::Empty);
+    const std::vector<std::uint8_t> small(6, 0xA5);
+    CHECK(s.store(small) == JournalError::None);
+    LONGS_EQUAL(2, flash.programs());  // 10 + 6 bytes: two units, the rest of the slot stays blank
+    CHECK(reboot_load(flash, out) == JournalLoad::Ok);
+    CHECK(out == small);
+    CHECK(s.store(payload(2)) == JournalError::None);
+    CHECK(reboot_load(flash, out) == JournalLoad::Ok);
+    CHECK(out == payload(2));
+    const std::vector<std::uint8_t> one{0x42};
+    CHECK(s.store(one) == JournalError::None);
+    CHECK(reboot_load(flash, out) == JournalLoad::Ok);
+    CHECK(out == one);
+}
+
+// A record whose last unit was never programmed is refused even when the erased
+// cells happen to read back as exactly the missing bytes.
+TEST(ParamJournal, UnfinishedRecordIsRefusedWhateverItsBlankCellsRead) {
+    // Find a payload whose record ends in CRC 0xFFFF, alone in the last unit (bytes 48..55).
+    std::vector<std::uint8_t> crafted = payload(2);
+    bool found = false;
+    for (std::uint32_t k = 0; k < (1u << 24) && !found; ++k) {
+        crafted[0] = static_cast<std::uint8_t>(k);
+        crafted[1] = static_cast<std::uint8_t>(k >> 8);
+        crafted[2] = static_cast<std::uint8_t>(k >> 16);
+        std::vector<std::uint8_t> head{0x50, 0x4A, 0, 0, 0, 2, 0, kPayload};  // sequence 2
+        head.insert(head.end(), crafted.begin(), crafted.end());
+        found = rd::codec::crc16_ccitt_false(head) == 0xFFFF;
+    }
+    CHECK(found);
+    FakeParamFlash flash(kSmallSectors);
+    flash.set_erased_fill(0xFF);
+    Session s(flash);
+    std::vector<std::uint8_t> out;
+    CHECK(s.load(out) == JournalLoad::Empty);
+    CHECK(s.store(payload(1)) == JournalError::None);
+    flash.cut_power_at_operation(7, CutDamage::NotStarted);  // the record's 7th and last unit
+    (void)s.store(crafted);
+    CHECK(flash.dead());
+    CHECK(reboot_load(flash, out) == JournalLoad::Ok);
+    CHECK(out == payload(1));
 }
 
 TEST(ParamJournal, ProgramFailureKeepsTheOldBlockAndSkipsTheSlot) {

@@ -33,7 +33,8 @@ class FakeParamFlash final : public ParamFlash {
         if (!in_range(offset, out.size())) return FlashStatus::OutOfRange;
         for (std::size_t i = 0; i < out.size(); ++i) {
             const std::size_t cell = offset + i;
-            out[i] = blank_[cell / geometry_.program_unit] ? next_noise() : cells_[cell];
+            const bool blank = blank_[cell / geometry_.program_unit];
+            out[i] = !blank ? cells_[cell] : erased_fill_ >= 0 ? static_cast<std::uint8_t>(erased_fill_) : next_noise();
         }
         ++reads_;
         return FlashStatus::Ok;
@@ -140,6 +141,8 @@ class FakeParamFlash final : public ParamFlash {
         busy_polls_ = 0;
         pending_ = FlashStatus::Ok;
     }
+    // Erased cells read as this byte instead of noise (-1: noise again).
+    void set_erased_fill(int fill) { erased_fill_ = fill; }
     // Fills every cell with noise that is not blank (flash of unknown history).
     void scribble() {
         for (auto& c : cells_) c = next_noise();
@@ -204,6 +207,7 @@ class FakeParamFlash final : public ParamFlash {
     bool fail_next_erase_ = false;
     bool fail_next_program_ = false;
     bool corrupt_next_program_ = false;
+    int erased_fill_ = -1;
     std::uint32_t cut_countdown_ = 0;
     CutDamage cut_damage_ = CutDamage::NotStarted;
     std::uint32_t programs_ = 0;
