@@ -10,7 +10,7 @@ add_custom_command(OUTPUT "${_ld}"
     COMMENT "Preprocessing the gen5 linker script")
 add_custom_target(gen5_linker_script DEPENDS "${_ld}")
 
-add_executable(gen5_firmware startup.S reset.cpp syscalls.cpp gen5_hal.cpp main.cpp)
+add_executable(gen5_firmware startup.S reset.cpp syscalls.cpp gen5_hal.cpp data_flash.cpp main.cpp)
 set_target_properties(gen5_firmware PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${_ld}")
 add_dependencies(gen5_firmware gen5_linker_script)
 target_include_directories(gen5_firmware PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -23,4 +23,15 @@
 
 #define RD_GEN5_FPGA_BASE 0x08000000 /* external area of the FPGA register file */
 
+/* On-chip E2 data flash (FLD) and its Flash Control Unit (FCU): flash_registers.hpp.
+ * ASSUMPTION, NOT YET CHECKED AGAINST THE CHIP: the SH7216 manual's values were not at
+ * hand; these are the Renesas RX62N's (the same FCU family: 32 KiB of data flash in
+ * 2 KiB blocks, an 8 KiB FCU firmware copied into the FCU RAM before any command). */
+#define RD_GEN5_DATA_FLASH_ORIGIN 0x00100000
+#define RD_GEN5_DATA_FLASH_LENGTH 0x00008000   /* 32 KiB */
+#define RD_GEN5_DATA_FLASH_BLOCK 0x00000800    /* 2 KiB erase block */
+#define RD_GEN5_FCU_FIRMWARE_ORIGIN 0xFEFFE000 /* FCU firmware (read-only) */
+#define RD_GEN5_FCU_RAM_ORIGIN 0x007F8000      /* where the FCU runs it from */
+#define RD_GEN5_FCU_RAM_LENGTH 0x00002000      /* 8 KiB */
+
 #endif
