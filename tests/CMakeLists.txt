@@ -52,6 +52,7 @@ rd_add_cpputest(shared_tests GROUPS
 
 add_subdirectory(host)
 add_subdirectory(firmware)
+add_subdirectory(boards)
 
 if(RD_FUZZ)
     add_subdirectory(fuzz)

@@ -1,0 +1,14 @@
+# Desktop tests of the board drivers written as templates over their bus (STYLE.md): the
+# boards themselves are built only by the cross preset, so the driver headers are
+# compiled here against models of the hardware.
+add_executable(gen5_flash_tests
+    main.cpp
+    gen5/fcu_model.cpp
+    gen5/fcu_model_test.cpp
+    gen5/fcu_data_flash_test.cpp
+)
+target_include_directories(gen5_flash_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gen5 ${PROJECT_SOURCE_DIR}/boards/gen5)
+target_link_libraries(gen5_flash_tests PRIVATE rd_hal rd_cpputest)
+rd_target_defaults(gen5_flash_tests)
+rd_add_cpputest(gen5_flash_tests GROUPS
+    FcuInit FcuErase FcuProgram FcuRead FcuBlankCheck FcuBusy FcuArguments FcuErrors FcuAbort FcuModel)
