@@ -25,6 +25,15 @@ class Scheduler {
         for (auto& r : has_run_) r = false;
     }
 
+    // A new period for one task while running (a parameter write): the task is due at
+    // once and counts as on time, as after configure.
+    void set_period(std::size_t task, std::uint32_t period_us, std::uint32_t slack_us, hal::Micros now_us) {
+        periods_us_[task] = period_us;
+        slack_us_[task] = slack_us;
+        last_run_us_[task] = now_us;
+        has_run_[task] = false;
+    }
+
     [[nodiscard]] bool due(std::size_t task, hal::Micros now_us) const {
         return !has_run_[task] || hal::elapsed_us(now_us, last_run_us_[task]) + tick_us_ / 2 >= periods_us_[task];
     }

@@ -2,11 +2,13 @@
 
 namespace rd::fw {
 
+bool BallSense::valid(const BallSenseConfig& config) {
+    return config.block_ratio > 0.0f && config.block_ratio < 1.0f && config.baseline_alpha > 0.0f &&
+           config.debounce_samples != 0 && config.rail_low_counts < config.rail_high_counts;
+}
+
 bool BallSense::configure(const BallSenseConfig& config) {
-    if (!(config.block_ratio > 0.0f && config.block_ratio < 1.0f) || !(config.baseline_alpha > 0.0f) ||
-        config.debounce_samples == 0) {
-        return false;
-    }
+    if (!valid(config)) return false;
     config_ = config;
     pairs_ = {};
     status_ = {};
@@ -14,6 +16,12 @@ bool BallSense::configure(const BallSenseConfig& config) {
     emitters_on_ = false;
     have_off_ = false;
     ir_.set_emitters(false);
+    return true;
+}
+
+bool BallSense::reconfigure(const BallSenseConfig& config) {
+    if (!valid(config)) return false;
+    config_ = config;
     return true;
 }
 

@@ -50,6 +50,9 @@ class BallSense {
     explicit BallSense(hal::IrPairs& ir) : ir_(ir) {}
 
     [[nodiscard]] bool configure(const BallSenseConfig& config);
+    // A changed configuration while running (a parameter write): the same checks, but
+    // the baselines, debounce and dead-pair state are kept.
+    [[nodiscard]] bool reconfigure(const BallSenseConfig& config);
     void step(hal::Micros now_us);
 
     [[nodiscard]] const BallSenseStatus& status() const { return status_; }
@@ -65,6 +68,7 @@ class BallSense {
         bool at_rail = false;
     };
 
+    [[nodiscard]] static bool valid(const BallSenseConfig& config);
     void evaluate(std::size_t i, std::uint16_t on_counts, hal::Micros now_us);
     void summarise();
 

@@ -21,6 +21,12 @@ class PidController {
         gains_ = gains;
         reset();
     }
+    // New gains while running: the integral (kept in duty units) carries over, within
+    // the new limit, so a retuned loop does not jump.
+    void set_gains(const PidGains& gains) {
+        gains_ = gains;
+        integral_ = std::clamp(integral_, -gains.integral_limit, gains.integral_limit);
+    }
     void reset() {
         integral_ = 0.0f;
         previous_error_ = 0.0f;

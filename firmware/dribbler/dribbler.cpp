@@ -5,15 +5,26 @@
 
 namespace rd::fw {
 
+bool Dribbler::valid(const DribblerConfig& config) {
+    return config.gear_motor_per_roller > 0.0f && config.encoder_counts_per_motor_rev > 0.0f &&
+           config.max_roller_speed_radps >= 0.0f && config.period_us != 0;
+}
+
 bool Dribbler::configure(const DribblerConfig& config) {
-    if (!(config.gear_motor_per_roller > 0.0f) || !(config.encoder_counts_per_motor_rev > 0.0f) ||
-        config.period_us == 0) {
-        return false;
-    }
+    if (!valid(config)) return false;
     config_ = config;
     pid_.configure(config.pid);
     status_ = {};
     started_ = false;
+    return true;
+}
+
+bool Dribbler::reconfigure(const DribblerConfig& config) {
+    if (!valid(config)) return false;
+    config_ = config;
+    pid_.set_gains(config.pid);
+    status_.target_radps =
+        std::clamp(status_.target_radps, -config_.max_roller_speed_radps, config_.max_roller_speed_radps);
     return true;
 }
 

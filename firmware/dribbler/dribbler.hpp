@@ -32,12 +32,17 @@ class Dribbler {
     explicit Dribbler(hal::DribblerMotor& motor) : motor_(motor) {}
 
     [[nodiscard]] bool configure(const DribblerConfig& config);
+    // A changed configuration while running (a parameter write): the same checks, but
+    // the roller keeps its target (clamped to the new limit), speed and stall state.
+    [[nodiscard]] bool reconfigure(const DribblerConfig& config);
     void set_target(float roller_radps);
     void step(hal::Micros now_us);
 
     [[nodiscard]] const DribblerStatus& status() const { return status_; }
 
    private:
+    [[nodiscard]] static bool valid(const DribblerConfig& config);
+
     hal::DribblerMotor& motor_;
     DribblerConfig config_{};
     PidController pid_{};

@@ -1,6 +1,7 @@
 #include "kicker/kicker.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "rd/codec/robot_faults.hpp"
 
@@ -18,6 +19,13 @@ bool time_reached(hal::Micros now_us, hal::Micros since_us, std::uint32_t ms) {
     return hal::elapsed_us(now_us, since_us) >= ms * 1000u;
 }
 
+// Non-decreasing pulse over [0, max_speed]: d(pulse)/dv = c1 + 2 c2 v is linear in v,
+// so it is enough to check both ends.
+bool monotonic(const KickCalibration& c) {
+    return c.c1_ms_per_mps >= 0.0f && c.c1_ms_per_mps + 2.0f * c.c2_ms_per_mps2 * c.max_speed_mps >= 0.0f &&
+           c.max_speed_mps > 0.0f && std::isfinite(c.c0_ms);
+}
+
 }  // namespace
 
 std::uint32_t kick_pulse_us(const KickCalibration& cal, float speed_mps, std::uint32_t min_us, std::uint32_t max_us) {
@@ -27,17 +35,38 @@ std::uint32_t kick_pulse_us(const KickCalibration& cal, float speed_mps, std::ui
     return static_cast<std::uint32_t>(us);
 }
 
+bool Kicker::valid(const KickerConfig& config) {
+    return config.min_target_V <= config.max_target_V && config.max_target_V < config.over_voltage_V &&
+           config.hysteresis_V > 0.0f && config.safe_V < config.min_target_V &&
+           config.min_pulse_us <= config.max_pulse_us && monotonic(config.straight) && monotonic(config.chip);
+}
+
 bool Kicker::configure(const KickerConfig& config) {
-    if (!(config.min_target_V <= config.max_target_V) || !(config.max_target_V < config.over_voltage_V) ||
-        !(config.hysteresis_V > 0.0f) || !(config.safe_V < config.min_target_V) ||
-        config.min_pulse_us > config.max_pulse_us) {
-        return false;
-    }
+    if (!valid(config)) return false;
     config_ = config;
     status_ = {};
     set_target_voltage(config.target_V);
     io_.booster.set_charge_enable(false);
     return true;
+}
+
+bool Kicker::reconfigure(const KickerConfig& config) {
+    if (!valid(config) || !(config.target_V >= config.min_target_V && config.target_V <= config.max_target_V)) {
+        return false;
+    }
+    config_ = config;
+    set_target_voltage(config.target_V);
+    return true;
+}
+
+void Kicker::bench_kick_speed(codec::KickKind kind, float speed_mps) {
+    if (kind != codec::KickKind::Straight && kind != codec::KickKind::Chip) return;
+    now_request_ = {kind, speed_mps, true, false, 0};
+}
+
+void Kicker::bench_kick_pulse(codec::KickKind kind, std::uint32_t pulse_us) {
+    if (kind != codec::KickKind::Straight && kind != codec::KickKind::Chip) return;
+    now_request_ = {kind, 0.0f, true, true, pulse_us};
 }
 
 void Kicker::set_target_voltage(float volts) {
@@ -50,9 +79,9 @@ void Kicker::command(const codec::RobotCommand& command, hal::Micros now_us) {
     const auto kind = command.kick.kind;
     if (kind != codec::KickKind::Straight && kind != codec::KickKind::Chip) return;
     if (command.kick.trigger == codec::KickTrigger::Now) {
-        now_request_ = {kind, command.kick.speed_mps};
+        now_request_ = {kind, command.kick.speed_mps, false, false, 0};
     } else {
-        arm_request_ = {kind, command.kick.speed_mps};
+        arm_request_ = {kind, command.kick.speed_mps, false, false, 0};
         const float timeout_us = std::clamp(command.kick.arm_timeout_s, 0.0f, 10.0f) * 1e6f;
         arm_until_us_ = static_cast<hal::Micros>(now_us + static_cast<hal::Micros>(timeout_us));
     }
@@ -140,8 +169,9 @@ void Kicker::enter(KickerState next, hal::Micros now_us) {
 
 void Kicker::fire(const KickRequest& kick) {
     const bool chip = kick.kind == codec::KickKind::Chip;
-    const auto width = kick_pulse_us(chip ? config_.chip : config_.straight, kick.speed_mps, config_.min_pulse_us,
-                                     config_.max_pulse_us);
+    const auto width = kick.fixed_pulse ? std::clamp(kick.pulse_us, config_.min_pulse_us, config_.max_pulse_us)
+                                        : kick_pulse_us(chip ? config_.chip : config_.straight, kick.speed_mps,
+                                                        config_.min_pulse_us, config_.max_pulse_us);
     // The booster is already off (booster_should_charge is false in Kicking) before the
     // pulse starts, because the charge output is written first.
     io_.booster.set_charge_enable(false);
@@ -149,6 +179,7 @@ void Kicker::fire(const KickRequest& kick) {
     io_.solenoids.fire(chip ? hal::Solenoid::Chip : hal::Solenoid::Straight, width);
     status_.last_pulse_us = width;
     ++status_.kicks;
+    if (kick.bench) ++status_.bench_kicks;
     pulse_seen_ = false;
     kicking_steps_ = 0;
 }
@@ -187,6 +218,7 @@ void Kicker::step(hal::Micros now_us, bool ball_sensed) {
     // An immediate request is answered in the step it arrives: fired above, or refused.
     if (now_request_.kind != codec::KickKind::None) {
         ++status_.refused_kicks;
+        if (now_request_.bench) ++status_.bench_refused;
         now_request_ = {};
     }
     pulse_active = pulse_active || status_.state == KickerState::Kicking;

@@ -10,6 +10,9 @@
 //   - charge timeout, no voltage rise, over-voltage and over-temperature latch a
 //     fault, which turns the booster off and discharges; it clears only when the host
 //     turns charging off and the capacitor is safe.
+// A bench kick (bench_kick) is an immediate kick like a command's and takes the same
+// path through the table: it obeys every rule above and never clears a fault, and
+// reconfigure() (a parameter written at run time) keeps the state and latched faults.
 // The state machine itself is the table in kicker_table.hpp.
 #include <array>
 #include <cstdint>
@@ -23,6 +26,8 @@
 namespace rd::fw {
 
 // pulse_ms = c0 + c1 · v + c2 · v², v the requested ball speed in m/s (per robot).
+// The kicker refuses a calibration whose pulse would shorten as the requested speed
+// rises anywhere in [0, max_speed_mps] (c1 < 0, or c1 + 2 · c2 · max_speed_mps < 0).
 struct KickCalibration {
     float c0_ms = 0.3f;
     float c1_ms_per_mps = 0.35f;
@@ -58,7 +63,9 @@ struct KickerStatus {
     std::uint16_t faults = 0;  // RobotFault bits
     bool booster_on = false;
     std::uint32_t kicks = 0;
-    std::uint32_t refused_kicks = 0;  // immediate kicks requested below the minimum voltage
+    std::uint32_t refused_kicks = 0;  // immediate kicks (command or bench) that could not fire
+    std::uint32_t bench_kicks = 0;    // bench kicks fired (also counted in kicks)
+    std::uint32_t bench_refused = 0;  // bench kicks refused (also counted in refused_kicks)
     std::uint32_t last_pulse_us = 0;
 };
 
@@ -78,11 +85,23 @@ class Kicker {
     explicit Kicker(const KickerIo& io) : io_(io) {}
 
     [[nodiscard]] bool configure(const KickerConfig& config);
+    // A changed configuration while running (a parameter write): the same checks as
+    // configure(), and the target must lie within [min_target_V, max_target_V]. Unlike
+    // configure() it keeps the state, the counters and any latched fault. False (and
+    // the old configuration kept) if refused.
+    [[nodiscard]] bool reconfigure(const KickerConfig& config);
     // Takes the charge, discharge and kick fields of one accepted command.
     void command(const codec::RobotCommand& command, hal::Micros now_us);
     // Without the link, pending kick requests are dropped (disarmed) and the capacitor
     // is discharged.
     void set_link_ok(bool ok);
+    // Bench test kicks, answered in the next step() like an immediate command kick:
+    // fired if one could fire (capacitor at min_kick_fraction · target or above, not
+    // kicking or cooling down, no fault, link up), else refused and counted.
+    // By speed: the calibrated width. By pulse: exactly pulse_us, clamped to
+    // [min_pulse_us, max_pulse_us]. A kind other than Straight or Chip is ignored.
+    void bench_kick_speed(codec::KickKind kind, float speed_mps);
+    void bench_kick_pulse(codec::KickKind kind, std::uint32_t pulse_us);
     // Clamped to [min_target_V, max_target_V].
     void set_target_voltage(float volts);
     void step(hal::Micros now_us, bool ball_sensed);
@@ -93,7 +112,12 @@ class Kicker {
     struct KickRequest {
         codec::KickKind kind = codec::KickKind::None;
         float speed_mps = 0.0f;
+        bool bench = false;
+        bool fixed_pulse = false;  // pulse_us as given, not from the calibration
+        std::uint32_t pulse_us = 0;
     };
+
+    [[nodiscard]] static bool valid(const KickerConfig& config);
 
     [[nodiscard]] KickerConditions conditions(hal::Micros now_us, bool ball_sensed, bool pulse_active) const;
     void update_faults(hal::Micros now_us);

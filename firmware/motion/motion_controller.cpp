@@ -15,16 +15,34 @@ float approach(float current, float target, float max_step) { return current + c
 
 }  // namespace
 
+bool MotionController::valid(const MotionConfig& config) {
+    return config.gear_motor_per_wheel > 0.0f && config.encoder_counts_per_motor_rev > 0.0f && config.period_us != 0 &&
+           config.max_linear_accel_mps2 > 0.0f && config.max_angular_accel_radps2 > 0.0f &&
+           config.brake_decel_mps2 > 0.0f && config.brake_angular_decel_radps2 > 0.0f &&
+           config.max_linear_speed_mps >= 0.0f && config.max_angular_speed_radps >= 0.0f;
+}
+
 bool MotionController::configure(const MotionConfig& config) {
-    if (!kinematics_.configure(config.geometry)) return false;
-    if (!(config.gear_motor_per_wheel > 0.0f) || !(config.encoder_counts_per_motor_rev > 0.0f) ||
-        config.period_us == 0) {
-        return false;
-    }
+    if (!valid(config) || !kinematics_.configure(config.geometry)) return false;
     config_ = config;
     for (auto& pid : pid_) pid.configure(config.wheel_pid);
     status_ = {};
     started_ = false;
+    return true;
+}
+
+bool MotionController::reconfigure(const MotionConfig& config) {
+    if (!valid(config)) return false;
+    // The geometry stays the one configure() built the kinematics for: recomputing it
+    // (trigonometry and a 3x3 inverse) would cost a tick's budget, and no parameter
+    // changes it.
+    const OmniGeometry geometry = config_.geometry;
+    config_ = config;
+    config_.geometry = geometry;
+    for (auto& pid : pid_) pid.set_gains(config.wheel_pid);
+    const bool braking = status_.braking;
+    set_target(status_.target);
+    status_.braking = braking;
     return true;
 }
 

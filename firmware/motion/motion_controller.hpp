@@ -55,6 +55,10 @@ class MotionController {
     explicit MotionController(hal::WheelMotors& motors) : motors_(motors) {}
 
     [[nodiscard]] bool configure(const MotionConfig& config);
+    // A changed configuration while running (a parameter write): the same checks, but
+    // the setpoint, loop integrals and stall state are kept; the target is clamped to
+    // the new speed limits. The geometry is not changed (it takes effect at configure()).
+    [[nodiscard]] bool reconfigure(const MotionConfig& config);
     void set_target(const BodyVelocity& target);
     // Failsafe: ramp the body velocity to zero at the brake deceleration.
     void brake();
@@ -63,6 +67,7 @@ class MotionController {
     [[nodiscard]] const MotionStatus& status() const { return status_; }
 
    private:
+    [[nodiscard]] static bool valid(const MotionConfig& config);
     void limit_acceleration(float dt_s);
     void measure(float dt_s);
     void update_stall(std::size_t wheel, hal::Micros now_us);

@@ -289,3 +289,76 @@ TEST(Kicker, BadConfigurationIsRefused) {
     bad.max_target_V = 220.0f;  // above the over-voltage cut-off
     CHECK_FALSE(kicker.configure(bad));
 }
+
+TEST(Kicker, ACalibrationWhosePulseShortensWithSpeedIsRefused) {
+    KickerConfig bad{};
+    bad.straight.c1_ms_per_mps = -0.1f;
+    CHECK_FALSE(kicker.configure(bad));
+    bad = {};
+    bad.chip.c2_ms_per_mps2 = -0.1f;  // 0.8 - 2·0.1·6 < 0
+    CHECK_FALSE(kicker.configure(bad));
+    bad.chip.c2_ms_per_mps2 = -0.06f;  // 0.8 - 2·0.06·6 = 0.08: still rising
+    CHECK(kicker.configure(bad));
+}
+
+TEST(Kicker, ReconfigureKeepsStateCountersAndLatchedFaults) {
+    charge_to_ready();
+    send(true, KickKind::Straight, 5.0f);
+    run_ms(2);
+    solenoids.active_ = false;
+    run_ms(1);
+    CHECK(state() == KickerState::Cooldown);
+    KickerConfig next = config;
+    next.cooldown_ms = 500;
+    next.target_V = 170.0f;
+    CHECK(kicker.reconfigure(next));
+    CHECK(state() == KickerState::Cooldown);
+    LONGS_EQUAL(1, kicker.status().kicks);
+    DOUBLES_EQUAL(170.0, kicker.status().target_V, 0.0);
+    run_ms(200);
+    CHECK(state() == KickerState::Cooldown);  // the new, longer cooldown
+    volts(212.0f);
+    run_ms(1);
+    CHECK(state() == KickerState::Fault);
+    CHECK(kicker.reconfigure(next));
+    volts(100.0f);
+    run_ms(1);
+    CHECK(state() == KickerState::Fault);
+    CHECK(kicker.status().faults & fault_bit(RobotFault::OverVoltage));
+}
+
+TEST(Kicker, ReconfigureRefusesATargetOutsideTheBoosterRangeAndKeepsTheOldConfig) {
+    KickerConfig next = config;
+    next.target_V = 140.0f;
+    CHECK_FALSE(kicker.reconfigure(next));
+    next.target_V = 180.0f;
+    next.hysteresis_V = 0.0f;
+    CHECK_FALSE(kicker.reconfigure(next));
+    DOUBLES_EQUAL(200.0, kicker.status().target_V, 0.0);
+}
+
+TEST(Kicker, BenchKicksFollowTheImmediateKickRules) {
+    charge_to_ready();
+    kicker.bench_kick_pulse(KickKind::Chip, 50000);
+    run_ms(1);
+    CHECK(state() == KickerState::Kicking);
+    CHECK(solenoids.last_ == rd::hal::Solenoid::Chip);
+    LONGS_EQUAL(8000, solenoids.last_width_us_);
+    LONGS_EQUAL(1, kicker.status().bench_kicks);
+    kicker.bench_kick_speed(KickKind::Straight, 3.0f);  // while kicking
+    run_ms(1);
+    LONGS_EQUAL(1, solenoids.pulses_);
+    LONGS_EQUAL(1, kicker.status().bench_refused);
+    kicker.bench_kick_speed(KickKind::None, 3.0f);  // not a kick: ignored, not counted
+    run_ms(1);
+    LONGS_EQUAL(1, kicker.status().bench_refused);
+    solenoids.active_ = false;
+    run_ms(102);
+    kicker.set_link_ok(false);  // without the link nothing fires
+    kicker.bench_kick_speed(KickKind::Straight, 3.0f);
+    run_ms(1);
+    LONGS_EQUAL(1, kicker.status().bench_kicks);
+    LONGS_EQUAL(2, kicker.status().bench_refused);
+    CHECK(state() == KickerState::Discharging);
+    LONGS_EQUAL(300, solenoids.last_width_us_);  // a discharge pulse, not the 1530 µs kick
+}
