@@ -8,6 +8,7 @@ add_library(rd_firmware STATIC
     motion/kinematics.cpp
     motion/motion_controller.cpp
     params/param_block.cpp
+    params/param_table.cpp
 )
 target_include_directories(rd_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rd_firmware PUBLIC rd_hal rd_codec)

@@ -1,9 +1,8 @@
 // gen5 firmware entry (called by rd_reset; not `main`, which C++ forbids calling): owns the board drivers and the
-// robot, loads the per-robot parameters, and runs the main loop forever.
+// robot, and runs the main loop forever.
 #include "app/main_loop.hpp"
 #include "app/robot.hpp"
 #include "gen5_hal.hpp"
-#include "params/param_block.hpp"
 #include "rd/codec/robot_faults.hpp"
 
 namespace {
@@ -16,7 +15,6 @@ rd::gen5::KickerOutputs kicker;
 rd::gen5::ModemUart uart;
 rd::gen5::Clock clock;
 rd::gen5::Watchdog watchdog;
-rd::gen5::ParamStore params;
 rd::fw::Robot robot({wheels, dribbler, ir, analog, kicker, kicker, uart});
 rd::fw::RobotConfig config;
 
@@ -28,12 +26,7 @@ extern "C" int rd_gen5_main() {
     using rd::codec::fault_bit;
     using rd::codec::RobotFault;
     std::uint16_t boot_faults = 0;
-    const auto loaded = rd::fw::load_params(params, config);
-    // Erased flash (bad magic) is a robot never given parameters, not a corruption.
-    if (loaded != rd::fw::ParamLoad::Ok && loaded != rd::fw::ParamLoad::Empty &&
-        loaded != rd::fw::ParamLoad::BadMagic) {
-        boot_faults = static_cast<std::uint16_t>(boot_faults | fault_bit(RobotFault::ParameterStoreCorrupt));
-    }
+    // Parameters are loaded by the flash journal (hal/param_flash.hpp), not wired in yet: defaults until then.
     if (watchdog.caused_last_reset()) {
         boot_faults = static_cast<std::uint16_t>(boot_faults | fault_bit(RobotFault::WatchdogReset));
     }

@@ -5,6 +5,7 @@
 // telemetry), and the only place that applies the link failsafe.
 #include <cstdint>
 
+#include "app/robot_config.hpp"
 #include "app/scheduler.hpp"
 #include "ballsense/ball_sense.hpp"
 #include "dribbler/dribbler.hpp"
@@ -23,17 +24,6 @@ struct RobotHal {
     hal::Booster& booster;
     hal::Solenoids& solenoids;
     hal::Uart& uart;
-};
-
-struct RobotConfig {
-    MotionConfig motion{};
-    DribblerConfig dribbler{};
-    BallSenseConfig ballsense{};
-    KickerConfig kicker{};
-    LinkConfig link{};
-    std::uint32_t tick_us = 1000;
-    std::uint32_t telemetry_period_ms = 100;
-    float battery_low_V = 13.6f;  // 4S LiPo at 3.4 V per cell
 };
 
 enum class RobotTask : std::uint8_t { Link = 0, BallSense, Kicker, Motion, Dribbler, Telemetry, Count };

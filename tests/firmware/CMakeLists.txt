@@ -10,6 +10,7 @@ add_executable(firmware_tests
     kicker/kicker_test.cpp
     kicker/kicker_property_test.cpp
     link/link_test.cpp
+    params/param_table_test.cpp
     params/param_block_test.cpp
     app/robot_test.cpp
 )
@@ -18,7 +19,7 @@ target_link_libraries(firmware_tests PRIVATE rd_firmware rd_hal_doubles rd_cpput
 rd_target_defaults(firmware_tests)
 rd_add_cpputest(firmware_tests GROUPS
     PidController Encoder Kinematics MotionController Dribbler BallSense
-    KickerTable Kicker KickerProperty Link ParamBlock Robot)
+    KickerTable Kicker KickerProperty Link ParamTable ParamBlock Robot)
 if(RD_SANITIZE)
     # The firmware is built without RTTI by design; UBSan's vptr check needs the
     # typeinfo of every polymorphic class it sees, so it cannot apply to these tests.
