@@ -1,11 +1,25 @@
 #include "app/robot.hpp"
 
+#include <algorithm>
+#include <bit>
+
 #include "rd/codec/robot_faults.hpp"
 
 namespace rd::fw {
 
 using codec::fault_bit;
+using codec::ParamStatus;
 using codec::RobotFault;
+
+namespace {
+
+constexpr std::uint32_t telemetry_slack_us(std::uint32_t tick_us) { return tick_us + tick_us / 2; }
+
+std::uint32_t to_micros(float seconds) {
+    return static_cast<std::uint32_t>(std::clamp(seconds, 0.0f, 4000.0f) * 1e6f + 0.5f);
+}
+
+}  // namespace
 
 Robot::Robot(const RobotHal& hal)
     : analog_(hal.analog),
@@ -28,8 +42,10 @@ bool Robot::configure(const RobotConfig& config, hal::Micros now_us) {
     // Telemetry may be deferred by one tick (see tick()), so it gets one tick more slack.
     scheduler_.configure(
         {t, t, t, config.motion.period_us, config.dribbler.period_us, config.telemetry_period_ms * 1000u},
-        {half, half, half, half, half, t + half}, t, now_us);
+        {half, half, half, half, half, telemetry_slack_us(t)}, t, now_us);
     telemetry_deferred_ = false;
+    bench_dribble_ = false;
+    now_us_ = now_us;
     configured_ = true;
     return true;
 }
@@ -39,20 +55,131 @@ void Robot::run_link(hal::Micros now_us) {
     codec::RobotCommand command{};
     if (link_.take_command(command)) {
         motion_.set_target({command.vx_mps, command.vy_mps, command.omega_radps});
-        dribbler_.set_target(command.dribbler_radps);
+        if (command.dribbler_radps != 0.0f) stop_bench_dribble();  // the command wins
+        if (!bench_dribble_) dribbler_.set_target(command.dribbler_radps);
         kicker_.command(command, now_us);
     }
-    // Failsafe: without a valid command for the timeout, brake at the bounded
-    // deceleration, stop the dribbler and disarm (and discharge) the kicker.
-    if (!link_.ok()) {
-        motion_.brake();
+    if (link_.has_request()) {  // rare: keep the common tick free of the request copy
+        HostRequest request{};
+        while (link_.take_request(request)) handle(request, now_us);
+    }
+    if (bench_dribble_ && !hal::is_before(now_us, bench_dribble_until_us_)) {
+        stop_bench_dribble();
         dribbler_.set_target(0.0f);
+    }
+    // Failsafe: without a valid frame for the timeout, brake at the bounded
+    // deceleration, stop the dribbler and disarm (and discharge) the kicker. Without a
+    // command frame for the timeout (bench frames only), brake and stop the commanded
+    // dribbler speed; the kicker keeps its charge and a bench dribble may run.
+    if (!link_.ok()) stop_bench_dribble();
+    if (!link_.commanded()) {
+        motion_.brake();
+        if (!bench_dribble_) dribbler_.set_target(0.0f);
     }
     kicker_.set_link_ok(link_.ok());
 }
 
+void Robot::handle(const HostRequest& request, hal::Micros now_us) {
+    switch (request.kind) {
+        case HostRequestKind::BenchKick:
+            if (request.kick.mode == codec::BenchKickMode::ByPulseWidth) {
+                kicker_.bench_kick_pulse(request.kick.kind, to_micros(request.kick.pulse_width_s));
+            } else {
+                kicker_.bench_kick_speed(request.kick.kind, request.kick.speed_mps);
+            }
+            break;
+        case HostRequestKind::BenchDribble: start_bench_dribble(request.dribble, now_us); break;
+        case HostRequestKind::ParamRead: {
+            const ParamAnswer a = read_param(request.parameter_id);
+            (void)link_.send_param_value(request, a.status, a.value, now_us);  // a drop is counted by the link
+            break;
+        }
+        case HostRequestKind::ParamWrite: {
+            // The reply goes out under the identity the request was sent to, even if
+            // this write changes it.
+            const ParamAnswer a = write_param(request.parameter_id, request.value);
+            (void)link_.send_param_value(request, a.status, a.value, now_us);
+            break;
+        }
+    }
+}
+
+void Robot::start_bench_dribble(const codec::BenchDribble& dribble, hal::Micros now_us) {
+    const std::uint32_t duration_us = std::min(to_micros(dribble.duration_s), kMaxBenchDribble_ms * 1000u);
+    if (dribble.roller_speed_radps == 0.0f || duration_us == 0) {
+        stop_bench_dribble();
+        dribbler_.set_target(0.0f);
+        return;
+    }
+    bench_dribble_ = true;
+    bench_dribble_until_us_ = static_cast<hal::Micros>(now_us + duration_us);
+    dribbler_.set_target(dribble.roller_speed_radps);
+}
+
+void Robot::stop_bench_dribble() { bench_dribble_ = false; }
+
+ParamReadings Robot::readings() const {
+    ParamReadings r{};
+    // ticks · tick_us / 1000 without overflowing 32 bits (or needing a 64-bit divide).
+    r.uptime_ms = ticks_ / 1000u * config_.tick_us + ticks_ % 1000u * config_.tick_us / 1000u;
+    r.frames_accepted = link_.status().counters.accepted;
+    r.frames_bad_crc = link_.status().counters.bad_crc;
+    r.kicks = kicker_.status().kicks;
+    r.kicks_refused = kicker_.status().refused_kicks;
+    return r;
+}
+
+ParamAnswer Robot::read_param(std::uint16_t id) const {
+    const ParamDef* p = find_param(id);
+    if (p == nullptr) return {ParamStatus::UnknownParameter, 0.0f};
+    return {ParamStatus::Ok, p->get(config_, readings())};
+}
+
+ParamAnswer Robot::write_param(std::uint16_t id, float value) {
+    const ParamDef* p = find_param(id);
+    if (p == nullptr) return {ParamStatus::UnknownParameter, 0.0f};
+    const float old_value = p->get(config_, readings());
+    if (p->has(ParamFlag::ReadOnly) || p->set == nullptr) return {ParamStatus::ReadOnly, old_value};
+    if (!param_value_valid(*p, value)) return {ParamStatus::OutOfRange, old_value};
+    // Written in place and put back if the module refuses: old_value is exact (every
+    // field's value converts to float and back unchanged), and this spares copying the
+    // whole configuration twice in a tick.
+    p->set(config_, value);
+    if (!reconfigure(p->module)) {
+        p->set(config_, old_value);
+        return {ParamStatus::OutOfRange, old_value};
+    }
+    const float new_value = p->get(config_, readings());
+    if (p->has(ParamFlag::Persisted) &&
+        std::bit_cast<std::uint32_t>(new_value) != std::bit_cast<std::uint32_t>(old_value)) {
+        ++persisted_changes_;
+    }
+    return {ParamStatus::Ok, new_value};
+}
+
+bool Robot::reconfigure(ParamModule module) {
+    const RobotConfig& c = config_;
+    switch (module) {
+        case ParamModule::Robot:
+            if (c.telemetry_period_ms == 0) return false;
+            scheduler_.set_period(static_cast<std::size_t>(RobotTask::Telemetry), c.telemetry_period_ms * 1000u,
+                                  telemetry_slack_us(c.tick_us), now_us_);
+            return true;
+        case ParamModule::Link: return link_.reconfigure(c.link);
+        case ParamModule::Motion: return motion_.reconfigure(c.motion);
+        case ParamModule::Dribbler: return dribbler_.reconfigure(c.dribbler);
+        case ParamModule::BallSense: return ball_sense_.reconfigure(c.ballsense);
+        case ParamModule::Kicker: return kicker_.reconfigure(c.kicker);
+        case ParamModule::None:
+        case ParamModule::Count: break;
+    }
+    return false;
+}
+
 bool Robot::tick(hal::Micros now_us) {
     if (!configured_) return false;
+    now_us_ = now_us;
+    ++ticks_;
     const bool on_time = scheduler_.all_on_time(now_us);
     const auto run = [&](RobotTask task, auto&& body) {
         const auto i = static_cast<std::size_t>(task);

@@ -3,6 +3,20 @@
 // Modules never see each other; this is the only place that passes one module's
 // status to another (link -> motion/dribbler/kicker, ballsense -> kicker, all ->
 // telemetry), and the only place that applies the link failsafe.
+//
+// Bench and parameter requests from the host (see link.hpp) are acted on here:
+//   - BenchKick fires one kick through the kicker's own rules (bench_kick_*): by speed
+//     through the robot's calibration, or by pulse width clamped to the pulse bounds.
+//   - BenchDribble runs the roller at the given speed (clamped to the dribbler's
+//     limit) for the given duration, at most kMaxBenchDribble_ms, then stops it. A
+//     command frame asking for a non-zero dribbler speed ends it (the command wins);
+//     a command with the dribbler at zero leaves it running. Link loss stops it.
+//   - ParamRead / ParamWrite go through the parameter table (params/param_table.hpp)
+//     and are answered with a ParamValue frame. A write is checked against the table,
+//     then the configuration with the new value is handed to the owning module's
+//     reconfigure(); if the module refuses, the old value stays (OutOfRange).
+// The wheels move only on command frames: without one for the failsafe timeout they
+// brake to zero, even while bench frames keep the link (and the kicker's charge) up.
 #include <cstdint>
 
 #include "app/robot_config.hpp"
@@ -12,6 +26,8 @@
 #include "kicker/kicker.hpp"
 #include "link/link.hpp"
 #include "motion/motion_controller.hpp"
+#include "params/param_table.hpp"
+#include "rd/codec/bench_frames.hpp"
 #include "rd/codec/telemetry_frame.hpp"
 
 namespace rd::fw {
@@ -28,6 +44,14 @@ struct RobotHal {
 
 enum class RobotTask : std::uint8_t { Link = 0, BallSense, Kicker, Motion, Dribbler, Telemetry, Count };
 inline constexpr std::size_t kRobotTaskCount = static_cast<std::size_t>(RobotTask::Count);
+inline constexpr std::uint32_t kMaxBenchDribble_ms = 10000;
+
+// The answer to a parameter read or write: its status and the value now in effect
+// (0 for an unknown id).
+struct ParamAnswer {
+    codec::ParamStatus status = codec::ParamStatus::Ok;
+    float value = 0.0f;
+};
 
 class Robot {
    public:
@@ -43,6 +67,19 @@ class Robot {
     [[nodiscard]] codec::Telemetry telemetry() const;
     [[nodiscard]] std::uint16_t faults() const;
 
+    // Parameter access by table id, as the radio's ParamRead / ParamWrite do it.
+    [[nodiscard]] ParamAnswer read_param(std::uint16_t id) const;
+    [[nodiscard]] ParamAnswer write_param(std::uint16_t id, float value);
+    // The configuration in effect, with every applied parameter write.
+    [[nodiscard]] const RobotConfig& config() const { return config_; }
+    // Persisted parameters: a counter of applied writes that changed one, for the
+    // layer that stores the block (encode_param_block(config())). It stores, then
+    // calls params_stored() with the count it stored; dirty until it catches up.
+    [[nodiscard]] std::uint32_t persisted_changes() const { return persisted_changes_; }
+    [[nodiscard]] bool params_dirty() const { return persisted_changes_ != stored_changes_; }
+    void params_stored(std::uint32_t changes) { stored_changes_ = changes; }
+    [[nodiscard]] bool bench_dribbling() const { return bench_dribble_; }
+
     [[nodiscard]] const Link& link() const { return link_; }
     [[nodiscard]] const MotionController& motion() const { return motion_; }
     [[nodiscard]] const Dribbler& dribbler() const { return dribbler_; }
@@ -51,6 +88,12 @@ class Robot {
 
    private:
     void run_link(hal::Micros now_us);
+    void handle(const HostRequest& request, hal::Micros now_us);
+    void start_bench_dribble(const codec::BenchDribble& dribble, hal::Micros now_us);
+    void stop_bench_dribble();
+    // Hands config_ (with one field just written) to the module that owns the field.
+    [[nodiscard]] bool reconfigure(ParamModule module);
+    [[nodiscard]] ParamReadings readings() const;
 
     hal::AnalogInputs& analog_;
     Link link_;
@@ -64,6 +107,12 @@ class Robot {
     bool telemetry_deferred_ = false;
     float battery_V_ = 0.0f;
     std::uint16_t boot_faults_ = 0;
+    hal::Micros now_us_ = 0;  // of the last configure or tick
+    std::uint32_t ticks_ = 0;
+    std::uint32_t persisted_changes_ = 0;
+    std::uint32_t stored_changes_ = 0;
+    bool bench_dribble_ = false;
+    hal::Micros bench_dribble_until_us_ = 0;
 };
 
 }  // namespace rd::fw

@@ -10,16 +10,19 @@ add_executable(firmware_tests
     kicker/kicker_test.cpp
     kicker/kicker_property_test.cpp
     link/link_test.cpp
+    link/link_host_frames_test.cpp
     params/param_table_test.cpp
     params/param_block_test.cpp
     app/robot_test.cpp
+    app/robot_params_test.cpp
+    app/robot_bench_test.cpp
 )
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(firmware_tests PRIVATE rd_firmware rd_hal_doubles rd_cpputest)
 rd_target_defaults(firmware_tests)
 rd_add_cpputest(firmware_tests GROUPS
     PidController Encoder Kinematics MotionController Dribbler BallSense
-    KickerTable Kicker KickerProperty Link ParamTable ParamBlock Robot)
+    KickerTable Kicker KickerProperty Link LinkHostFrames ParamTable ParamBlock Robot RobotParams RobotBench)
 if(RD_SANITIZE)
     # The firmware is built without RTTI by design; UBSan's vptr check needs the
     # typeinfo of every polymorphic class it sees, so it cannot apply to these tests.

@@ -37,6 +37,13 @@ struct RobotRig {
     void send(const codec::RobotCommand& c, std::uint8_t team) {
         (void)uart.receive(rbn_wrap(command_bytes(one_robot_frame(team, ++sequence, c))));
     }
+    // Any frame's bytes, as the modem hands them over.
+    void send_frame(const std::vector<std::uint8_t>& frame) { (void)uart.receive(rbn_wrap(frame)); }
+    // The modem's "P0": the last packet was accepted (lets the next one go out).
+    void modem_ack() {
+        const std::uint8_t ok[] = {'P', '0', '\r', '\n'};
+        (void)uart.receive(ok);
+    }
 };
 
 }  // namespace rd::fw::test
