@@ -13,8 +13,10 @@ rd_freestanding(rd_board_sh2a_sim)
 #   telemetry  N ticks each encoding telemetry (frames every 16 ms; the robot never
 #              encodes telemetry in a tick that decoded a frame, so these are the two
 #              heaviest kinds of tick)
+#   params   N ticks each decoding a parameter write, applying it (motion.max_accel)
+#            and encoding the ParamValue reply
 #   plant    N ticks of the simulated hardware alone, to subtract the model's own cost
-foreach(variant IN ITEMS idle typical frames telemetry plant)
+foreach(variant IN ITEMS idle typical frames telemetry params plant)
     add_executable(tick_cost_${variant} tick_cost.cpp)
     target_link_libraries(tick_cost_${variant} PRIVATE rd_board_sh2a_sim)
     rd_freestanding(tick_cost_${variant})
@@ -24,4 +26,5 @@ target_compile_definitions(tick_cost_idle PRIVATE RD_TICKS=0)
 target_compile_definitions(tick_cost_typical PRIVATE RD_TICKS=${RD_TICK_COST_TICKS})
 target_compile_definitions(tick_cost_telemetry PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_WORST_CASE=1)
 target_compile_definitions(tick_cost_frames PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_WORST_CASE=2)
+target_compile_definitions(tick_cost_params PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_WORST_CASE=3)
 target_compile_definitions(tick_cost_plant PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_PLANT_ONLY=1)

@@ -11,6 +11,23 @@ Scenario::Scenario() : robot(fw::RobotHal{wheels, dribbler, ir, kicker_hw, kicke
 
 bool Scenario::configure() { return robot.configure(config, clock.now_us()); }
 
+// "RBN" sss lll <message> CR LF, as the robot's modem delivers a packet.
+std::size_t Scenario::make_frame_packet(std::span<const std::uint8_t> message, std::span<std::uint8_t> packet) {
+    if (message.size() > codec::kMaxCommandFrameBytes || packet.size() < message.size() + codec::kRbnOverheadBytes) {
+        return 0;
+    }
+    std::size_t n = 0;
+    for (char c : {'R', 'B', 'N', '0', '0', '0'}) packet[n++] = static_cast<std::uint8_t>(c);
+    const auto len = static_cast<unsigned>(message.size());
+    packet[n++] = static_cast<std::uint8_t>('0' + len / 100);
+    packet[n++] = static_cast<std::uint8_t>('0' + len / 10 % 10);
+    packet[n++] = static_cast<std::uint8_t>('0' + len % 10);
+    for (const std::uint8_t b : message) packet[n++] = b;
+    packet[n++] = '\r';
+    packet[n++] = '\n';
+    return n;
+}
+
 std::size_t Scenario::make_packet(const codec::RobotCommand& command, std::span<std::uint8_t> packet) {
     codec::CommandFrame frame{};
     frame.team_id = config.link.team_id;
@@ -20,23 +37,19 @@ std::size_t Scenario::make_packet(const codec::RobotCommand& command, std::span<
     frame.robots[0].robot_id = config.link.robot_id;
     std::array<std::uint8_t, codec::kMaxCommandFrameBytes> body{};
     const auto encoded = codec::encode_command(frame, body);
-    if (encoded.error != codec::EncodeError::Ok || packet.size() < kMaxPacketBytes) return 0;
-    // "RBN" sss lll <message> CR LF, as the robot's modem delivers a packet.
-    std::size_t n = 0;
-    for (char c : {'R', 'B', 'N', '0', '0', '0'}) packet[n++] = static_cast<std::uint8_t>(c);
-    const auto len = static_cast<unsigned>(encoded.size);
-    packet[n++] = static_cast<std::uint8_t>('0' + len / 100);
-    packet[n++] = static_cast<std::uint8_t>('0' + len / 10 % 10);
-    packet[n++] = static_cast<std::uint8_t>('0' + len % 10);
-    for (std::size_t i = 0; i < encoded.size; ++i) packet[n++] = body[i];
-    packet[n++] = '\r';
-    packet[n++] = '\n';
-    return n;
+    if (encoded.error != codec::EncodeError::Ok) return 0;
+    return make_frame_packet(std::span<const std::uint8_t>(body).first(encoded.size), packet);
 }
 
 void Scenario::send(const codec::RobotCommand& command) {
     std::array<std::uint8_t, kMaxPacketBytes> packet{};
     const std::size_t n = make_packet(command, packet);
+    (void)uart.receive(std::span<const std::uint8_t>(packet).first(n));
+}
+
+void Scenario::send_frame(std::span<const std::uint8_t> frame) {
+    std::array<std::uint8_t, kMaxPacketBytes> packet{};
+    const std::size_t n = make_frame_packet(frame, packet);
     (void)uart.receive(std::span<const std::uint8_t>(packet).first(n));
 }
 

@@ -23,6 +23,10 @@ class Scenario {
     std::size_t make_packet(const codec::RobotCommand& command, std::span<std::uint8_t> packet);
     // Queues one command frame for our robot.
     void send(const codec::RobotCommand& command);
+    // The bytes the modem hands over for any frame (a bench or parameter frame).
+    static std::size_t make_frame_packet(std::span<const std::uint8_t> frame, std::span<std::uint8_t> packet);
+    // Queues any frame, as the modem delivers it.
+    void send_frame(std::span<const std::uint8_t> frame);
     // One 1 kHz tick: the hardware model advances, then the firmware's main loop runs.
     bool tick();
 

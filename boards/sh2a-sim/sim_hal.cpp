@@ -78,6 +78,10 @@ std::size_t SimModemUart::read(std::span<std::uint8_t> out) {
 std::size_t SimModemUart::write(std::span<const std::uint8_t> bytes) {
     bytes_sent += static_cast<std::uint32_t>(bytes.size());
     ++packets_sent;
+    if (capture) {
+        last_packet_size = bytes.size() < last_packet.size() ? bytes.size() : last_packet.size();
+        for (std::size_t i = 0; i < last_packet_size; ++i) last_packet[i] = bytes[i];
+    }
     // The modem accepts the packet and says so, as the real one does after sending.
     static constexpr std::array<std::uint8_t, 4> kAccepted{'P', '0', '\r', '\n'};
     (void)receive(kAccepted);

@@ -96,6 +96,11 @@ class SimModemUart final : public hal::Uart {
 
     std::uint32_t bytes_sent = 0;
     std::uint32_t packets_sent = 0;
+    // When set, the first 64 bytes of each packet written are kept (off for the
+    // tick-cost programs, so the copy is not counted as firmware time).
+    bool capture = false;
+    std::array<std::uint8_t, 64> last_packet{};
+    std::size_t last_packet_size = 0;
 
    private:
     std::array<std::uint8_t, kCapacity> rx_{};

@@ -4,13 +4,14 @@
 #include <array>
 #include <cstdio>
 
+#include "rd/codec/bench_frames.hpp"
 #include "scenario.hpp"
 
 #ifndef RD_TICKS
 #error "RD_TICKS must be defined"
 #endif
 #ifndef RD_WORST_CASE
-#define RD_WORST_CASE 0  // 1: telemetry due every tick; 2: a frame every tick
+#define RD_WORST_CASE 0  // 1: telemetry due every tick; 2: a frame every tick; 3: a parameter write every tick
 #endif
 #ifndef RD_PLANT_ONLY
 #define RD_PLANT_ONLY 0
@@ -29,6 +30,15 @@ struct Packet {
 
 std::array<Packet, kPackets> packets;  // constant-initialised: no constructor needed
 
+struct ParamPacket {
+    std::array<std::uint8_t, rd::codec::kParamWriteFrameBytes + rd::codec::kRbnOverheadBytes> bytes{};
+    std::size_t size = 0;
+};
+// Parameter writes, made by every variant (the same set-up) and sent by variant 3 only:
+// motion.max_accel alternating 3.0 / 3.5 m/s², applied and answered each time.
+constexpr std::size_t kParamPackets = 1000;  // the same number in every variant, so the set-up is the same
+std::array<ParamPacket, kParamPackets> param_packets;
+
 }  // namespace
 
 int main() {
@@ -43,6 +53,14 @@ int main() {
     drive.dribbler_radps = 300.0f;
     drive.charge_enable = true;
     for (auto& p : packets) p.size = s.make_packet(drive, p.bytes);
+    for (std::size_t i = 0; i < param_packets.size(); ++i) {
+        const rd::codec::ParamWrite write{s.config.link.team_id, static_cast<std::uint16_t>(i + 1),
+                                          s.config.link.robot_id, 0x0300, i % 2 == 0 ? 3.5f : 3.0f};
+        std::array<std::uint8_t, rd::codec::kParamWriteFrameBytes> frame{};
+        const auto encoded = rd::codec::encode_param_write(write, frame);
+        param_packets[i].size = rd::sim::Scenario::make_frame_packet(
+            std::span<const std::uint8_t>(frame).first(encoded.size), param_packets[i].bytes);
+    }
 
     int next = 0;
     const auto feed = [&](int tick) {
@@ -65,16 +83,24 @@ int main() {
             s.kicker_hw.advance_1ms();
             (void)s.clock.wait_tick();
         } else {
-            feed(t);
+            if (RD_WORST_CASE == 3) {
+                const auto& p = param_packets[static_cast<std::size_t>(t) % kParamPackets];
+                (void)s.uart.receive(std::span<const std::uint8_t>(p.bytes).first(p.size));
+            } else {
+                feed(t);
+            }
             if (!s.tick()) ++late;
         }
     }
     char line[160];
     std::snprintf(line, sizeof line,
-                  "tick_cost: %d ticks (worst=%d plant_only=%d), accepted %lu frames, sent %lu telemetry, %u late\n",
+                  "tick_cost: %d ticks (worst=%d plant_only=%d), accepted %lu frames, %lu parameter writes, sent %lu "
+                  "telemetry, %lu replies, %u late\n",
                   RD_TICKS, RD_WORST_CASE, RD_PLANT_ONLY,
                   static_cast<unsigned long>(s.robot.link().status().counters.accepted),
-                  static_cast<unsigned long>(s.robot.link().status().counters.telemetry_sent), late);
+                  static_cast<unsigned long>(s.robot.link().status().counters.param_writes),
+                  static_cast<unsigned long>(s.robot.link().status().counters.telemetry_sent),
+                  static_cast<unsigned long>(s.robot.link().status().counters.replies_sent), late);
     rd::sim::record(line);
     return late == 0 ? 0 : 1;
 }

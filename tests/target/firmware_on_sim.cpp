@@ -1,15 +1,27 @@
 // Target test: the whole firmware on the SH2A simulator against the scripted board.
-// Drives, charges, dribbles, kicks on ball contact, then loses the link; checks the
-// physics and the failsafe as it goes, records a trace through write(1, ...), and
-// exits 0 only if every check passed.
+// Drives, charges, dribbles, kicks on ball contact, tunes a parameter and bench-kicks
+// over the radio, then loses the link; checks the physics and the failsafe as it
+// goes, records a trace through write(1, ...), and exits 0 only if every check passed.
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 
+#include "rd/codec/bench_frames.hpp"
 #include "scenario.hpp"
 
 namespace {
 
 int failures = 0;
+
+// The ParamValue frame in the last packet the robot sent ("@TBN" ddd lll <frame> CR LF).
+bool last_param_value(const rd::sim::Scenario& s, rd::codec::ParamValue& out) {
+    constexpr std::size_t kHead = 10;
+    if (s.uart.last_packet_size != kHead + rd::codec::kParamValueFrameBytes + 2) return false;
+    const auto frame =
+        std::span<const std::uint8_t>(s.uart.last_packet).subspan(kHead, rd::codec::kParamValueFrameBytes);
+    return rd::codec::decode_param_value(frame, out) == rd::codec::DecodeError::Ok;
+}
 
 void check(bool ok, const char* what) {
     if (ok) return;
@@ -35,6 +47,7 @@ void trace(const rd::sim::Scenario& s) {
 int main() {
     // A local, not a global: newlib's SH crt0 calls main without running constructors.
     rd::sim::Scenario s;
+    s.uart.capture = true;
     check(s.configure(), "robot configures");
     rd::codec::RobotCommand drive{};
     drive.vx_mps = 1.0f;
@@ -64,6 +77,54 @@ int main() {
     }
     check(s.kicker_hw.kicks == 1, "one kick when the ball arrived");
     check(s.kicker_hw.last_width_us == 3120, "pulse from the calibration (0.3 + 0.35·6 + 0.02·36 ms)");
+    trace(s);
+
+    // Parameters over the radio: a write (big-endian IEEE 754 on the SH2A too) and its reply.
+    s.ir.ball_in_mouth = false;
+    std::array<std::uint8_t, 32> frame{};
+    std::uint16_t bench_sequence = 0;
+    const rd::codec::ParamWrite write{1, ++bench_sequence, 4, 0x0200, 180.0f};  // kicker.target
+    auto encoded = rd::codec::encode_param_write(write, frame);
+    s.send_frame(std::span<const std::uint8_t>(frame).first(encoded.size));
+    check(s.tick(), "every tick on time");
+    ++ticks;
+    rd::codec::ParamValue reply{};
+    check(last_param_value(s, reply), "a ParamValue reply went out");
+    check(reply.robot_id == 4 && reply.parameter_id == 0x0200 && reply.status == rd::codec::ParamStatus::Ok &&
+              reply.value == 180.0f && reply.sequence == bench_sequence,
+          "the reply says kicker.target = 180 V, ok");
+    check(s.robot.kicker().status().target_V == 180.0f, "the kicker's target is 180 V");
+    check(s.robot.persisted_changes() == 1, "one persisted change for the store");
+    const rd::codec::ParamRead read{1, ++bench_sequence, 4, 0x0211};  // kick.straight.c1
+    encoded = rd::codec::encode_param_read(read, frame);
+    s.send_frame(std::span<const std::uint8_t>(frame).first(encoded.size));
+    check(s.tick(), "every tick on time");
+    ++ticks;
+    check(last_param_value(s, reply) && std::bit_cast<std::uint32_t>(reply.value) == 0x3EB33333u,
+          "kick.straight.c1 reads back as 0.35f, bit for bit");
+
+    // A bench kick by pulse width once the capacitor is back at (the new) 180 V.
+    for (int ms = 0; ms < 2500; ++ms, ++ticks) {
+        if (ms % 16 == 0) s.send(drive);
+        check(s.tick(), "every tick on time");
+    }
+    check(s.kicker_hw.capacitor_V > 175.0f && s.kicker_hw.capacitor_V <= 180.5f, "recharged to 180 V");
+    rd::codec::BenchKick kick{};
+    kick.team_id = 1;
+    kick.sequence = ++bench_sequence;
+    kick.robot_id = 4;
+    kick.mode = rd::codec::BenchKickMode::ByPulseWidth;
+    kick.pulse_width_s = 0.0015f;
+    encoded = rd::codec::encode_bench_kick(kick, frame);
+    s.send_frame(std::span<const std::uint8_t>(frame).first(encoded.size));
+    s.send_frame(std::span<const std::uint8_t>(frame).first(encoded.size));  // and its resend
+    for (int ms = 0; ms < 200; ++ms, ++ticks) {
+        if (ms > 0 && ms % 16 == 0) s.send(drive);
+        check(s.tick(), "every tick on time");
+    }
+    check(s.kicker_hw.kicks == 2, "the bench kick fired once");
+    check(s.kicker_hw.last_width_us == 1500, "with exactly the asked 1500 us");
+    check(s.robot.link().status().counters.duplicates == 1, "the resend was recognised");
     trace(s);
 
     // The host goes silent: the failsafe must stop the robot.
