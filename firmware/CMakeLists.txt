@@ -10,6 +10,7 @@ add_library(rd_firmware STATIC
     params/param_block.cpp
     params/param_journal.cpp
     params/param_table.cpp
+    params/param_keeper.cpp
 )
 target_include_directories(rd_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rd_firmware PUBLIC rd_hal rd_codec)

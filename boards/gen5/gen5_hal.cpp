@@ -4,8 +4,6 @@
 
 #include "fpga_registers.hpp"
 
-extern "C" std::uint8_t rd_params_start[];  // gen5.ld.in
-
 namespace rd::gen5 {
 namespace {
 
@@ -87,16 +85,5 @@ hal::Micros Clock::wait_tick() {
 
 void Watchdog::feed() { reg(fpga::kWatchdogKick) = fpga::kWatchdogKey; }
 bool Watchdog::caused_last_reset() { return (reg(fpga::kResetCause) & 1u) != 0; }
-
-std::size_t ParamStore::capacity() { return RD_GEN5_PARAMS_LENGTH; }
-
-std::size_t ParamStore::load(std::span<std::uint8_t> out) {
-    // Erased flash reads 0xFF; the block's magic and CRC tell a stored block apart.
-    const std::size_t n = std::min<std::size_t>(out.size(), RD_GEN5_PARAMS_LENGTH);
-    std::copy_n(rd_params_start, n, out.begin());
-    return n;
-}
-
-bool ParamStore::store(std::span<const std::uint8_t>) { return false; }
 
 }  // namespace rd::gen5

@@ -7,7 +7,6 @@
 #include "rd/hal/ir_pairs.hpp"
 #include "rd/hal/kicker_io.hpp"
 #include "rd/hal/motors.hpp"
-#include "rd/hal/param_store.hpp"
 #include "rd/hal/uart.hpp"
 #include "rd/hal/watchdog.hpp"
 
@@ -59,16 +58,6 @@ class Watchdog final : public hal::Watchdog {
    public:
     void feed() override;
     bool caused_last_reset() override;
-};
-
-// Reads the parameter block from its reserved flash sector. Writing needs the
-// flash controller's programming sequence, which is not implemented yet: store()
-// refuses, and parameters are changed by reflashing.
-class ParamStore final : public hal::ParamStore {
-   public:
-    std::size_t capacity() override;
-    std::size_t load(std::span<std::uint8_t> out) override;
-    bool store(std::span<const std::uint8_t> block) override;
 };
 
 }  // namespace rd::gen5

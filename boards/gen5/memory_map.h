@@ -14,8 +14,7 @@
 #define RD_GEN5_MEMORY_MAP_H
 
 #define RD_GEN5_FLASH_ORIGIN 0x00000000
-#define RD_GEN5_FLASH_LENGTH 0x00010000  /* 64 KiB budget (the chip has more) */
-#define RD_GEN5_PARAMS_LENGTH 0x00000800 /* last 2 KiB of the budget: parameter block */
+#define RD_GEN5_FLASH_LENGTH 0x00010000 /* 64 KiB budget (the chip has more) */
 
 #define RD_GEN5_RAM_ORIGIN 0xFFF80000
 #define RD_GEN5_RAM_LENGTH 0x00004000  /* 16 KiB budget: .data + .bss + stack */

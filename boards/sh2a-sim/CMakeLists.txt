@@ -15,8 +15,12 @@ rd_freestanding(rd_board_sh2a_sim)
 #              heaviest kinds of tick)
 #   params   N ticks each decoding a parameter write, applying it (motion.max_accel)
 #            and encoding the ParamValue reply
+#   encode   typical ticks, each also encoding the parameter block (the first of the
+#            two ticks that start a parameter store)
+#   store    typical ticks, each also handing a block to the journal (the second: build
+#            and CRC the record, start the erase)
 #   plant    N ticks of the simulated hardware alone, to subtract the model's own cost
-foreach(variant IN ITEMS idle typical frames telemetry params plant)
+foreach(variant IN ITEMS idle typical frames telemetry params encode store plant)
     add_executable(tick_cost_${variant} tick_cost.cpp)
     target_link_libraries(tick_cost_${variant} PRIVATE rd_board_sh2a_sim)
     rd_freestanding(tick_cost_${variant})
@@ -27,4 +31,6 @@ target_compile_definitions(tick_cost_typical PRIVATE RD_TICKS=${RD_TICK_COST_TIC
 target_compile_definitions(tick_cost_telemetry PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_WORST_CASE=1)
 target_compile_definitions(tick_cost_frames PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_WORST_CASE=2)
 target_compile_definitions(tick_cost_params PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_WORST_CASE=3)
+target_compile_definitions(tick_cost_encode PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_WORST_CASE=4)
+target_compile_definitions(tick_cost_store PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_WORST_CASE=5)
 target_compile_definitions(tick_cost_plant PRIVATE RD_TICKS=${RD_TICK_COST_TICKS} RD_PLANT_ONLY=1)

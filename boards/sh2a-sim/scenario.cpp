@@ -4,12 +4,17 @@
 
 namespace rd::sim {
 
-Scenario::Scenario() : robot(fw::RobotHal{wheels, dribbler, ir, kicker_hw, kicker_hw, kicker_hw, uart}) {
+Scenario::Scenario(SimParamFlash& param_flash)
+    : robot(fw::RobotHal{wheels, dribbler, ir, kicker_hw, kicker_hw, kicker_hw, uart, param_flash}) {
     config.link.team_id = 1;
     config.link.robot_id = 4;
 }
 
-bool Scenario::configure() { return robot.configure(config, clock.now_us()); }
+bool Scenario::configure() {
+    if (!robot.configure_storage({})) return false;
+    boot = robot.load_params(config);
+    return robot.configure(config, clock.now_us());
+}
 
 // "RBN" sss lll <message> CR LF, as the robot's modem delivers a packet.
 std::size_t Scenario::make_frame_packet(std::span<const std::uint8_t> message, std::span<std::uint8_t> packet) {

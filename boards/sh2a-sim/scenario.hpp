@@ -10,13 +10,16 @@
 #include "app/robot.hpp"
 #include "rd/codec/command_frame.hpp"
 #include "sim_hal.hpp"
+#include "sim_param_flash.hpp"
 
 namespace rd::sim {
 
 class Scenario {
    public:
-    Scenario();
+    // The flash outlives the Scenario: a second Scenario over it is the robot restarted.
+    explicit Scenario(SimParamFlash& param_flash);
 
+    // Loads the stored parameters over `config`, then configures the robot.
     [[nodiscard]] bool configure();
     static constexpr std::size_t kMaxPacketBytes = codec::kMaxCommandFrameBytes + codec::kRbnOverheadBytes;
     // The bytes the modem hands over for one command frame to our robot (next sequence).
@@ -39,6 +42,7 @@ class Scenario {
     SimWatchdog watchdog;
     fw::Robot robot;
     fw::RobotConfig config{};
+    fw::ParamBoot boot = fw::ParamBoot::Defaults;
     std::uint16_t sequence = 0;
 };
 

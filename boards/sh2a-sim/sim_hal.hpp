@@ -15,7 +15,6 @@
 #include "rd/hal/ir_pairs.hpp"
 #include "rd/hal/kicker_io.hpp"
 #include "rd/hal/motors.hpp"
-#include "rd/hal/param_store.hpp"
 #include "rd/hal/uart.hpp"
 #include "rd/hal/watchdog.hpp"
 
@@ -126,13 +125,6 @@ class SimWatchdog final : public hal::Watchdog {
     void feed() override { ++feeds; }
     bool caused_last_reset() override { return false; }
     std::uint32_t feeds = 0;
-};
-
-class SimParamStore final : public hal::ParamStore {
-   public:
-    std::size_t capacity() override { return 0; }
-    std::size_t load(std::span<std::uint8_t>) override { return 0; }
-    bool store(std::span<const std::uint8_t>) override { return false; }
 };
 
 // Records go out through the simulator's write(1, ...) system call.

@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdio>
 
+#include "params/param_block.hpp"
+#include "params/param_journal.hpp"
 #include "rd/codec/bench_frames.hpp"
 #include "scenario.hpp"
 
@@ -11,7 +13,10 @@
 #error "RD_TICKS must be defined"
 #endif
 #ifndef RD_WORST_CASE
-#define RD_WORST_CASE 0  // 1: telemetry due every tick; 2: a frame every tick; 3: a parameter write every tick
+// 1: telemetry due every tick; 2: a frame every tick; 3: a parameter write every tick;
+// 4, 5: typical ticks, each also doing the work of the first (encode the parameter
+// block) or the second (hand it to the journal) tick that starts a parameter store
+#define RD_WORST_CASE 0
 #endif
 #ifndef RD_PLANT_ONLY
 #define RD_PLANT_ONLY 0
@@ -39,13 +44,42 @@ struct ParamPacket {
 constexpr std::size_t kParamPackets = 1000;  // the same number in every variant, so the set-up is the same
 std::array<ParamPacket, kParamPackets> param_packets;
 
+// Variant 5's flash: blank, and refusing every erase, so each store attempt does all of
+// the journal's first-tick work (build and CRC the record, start the erase) and leaves
+// the journal idle for the next tick's attempt.
+class RefusingFlash final : public rd::hal::ParamFlash {
+   public:
+    rd::hal::FlashGeometry geometry() override { return rd::sim::SimParamFlash::kGeometry; }
+    rd::hal::FlashStatus read(std::uint32_t, std::span<std::uint8_t>) override { return rd::hal::FlashStatus::Ok; }
+    rd::hal::FlashStatus blank_check(std::uint32_t, std::uint32_t, bool& blank) override {
+        blank = true;
+        return rd::hal::FlashStatus::Ok;
+    }
+    rd::hal::FlashStatus start_erase(std::uint8_t) override { return rd::hal::FlashStatus::DeviceError; }
+    rd::hal::FlashStatus start_program(std::uint32_t, std::span<const std::uint8_t>) override {
+        return rd::hal::FlashStatus::DeviceError;
+    }
+    rd::hal::FlashStatus poll() override { return rd::hal::FlashStatus::Ok; }
+    void abort() override {}
+};
+
 }  // namespace
 
 int main() {
     // A local, not a global: newlib's SH crt0 calls main without running constructors.
-    rd::sim::Scenario s;
+    rd::sim::SimParamFlash flash;
+    rd::sim::Scenario s(flash);
     if (RD_WORST_CASE == 1) s.config.telemetry_period_ms = 1;
     if (!s.configure()) return 2;
+    RefusingFlash refusing;
+    rd::fw::ParamJournal store_probe(refusing);
+    rd::fw::JournalConfig probe_config{};
+    probe_config.max_payload_bytes = static_cast<std::uint32_t>(rd::fw::kMaxParamBlockBytes);
+    std::array<std::uint8_t, rd::fw::kMaxParamBlockBytes> block{};
+    std::size_t loaded_size = 0;
+    if (!store_probe.configure(probe_config) || store_probe.load(block, loaded_size) != rd::fw::JournalLoad::Empty)
+        return 3;
+    std::size_t block_size = rd::fw::encode_param_block(s.robot.config(), block);
     rd::codec::RobotCommand drive{};
     drive.vx_mps = 1.0f;
     drive.vy_mps = 0.3f;
@@ -90,6 +124,10 @@ int main() {
                 feed(t);
             }
             if (!s.tick()) ++late;
+            if (RD_WORST_CASE == 4) block_size = rd::fw::encode_param_block(s.robot.config(), block);
+            if (RD_WORST_CASE == 5) {
+                (void)store_probe.begin_store(std::span<const std::uint8_t>(block).first(block_size), s.clock.now_us());
+            }
         }
     }
     char line[160];
@@ -102,5 +140,8 @@ int main() {
                   static_cast<unsigned long>(s.robot.link().status().counters.telemetry_sent),
                   static_cast<unsigned long>(s.robot.link().status().counters.replies_sent), late);
     rd::sim::record(line);
+    if (block_size != rd::fw::kMaxParamBlockBytes) return 4;
+    if (RD_WORST_CASE == 5 && store_probe.status().counters.stores_failed != static_cast<std::uint32_t>(RD_TICKS))
+        return 5;  // every tick must have made a full store attempt
     return late == 0 ? 0 : 1;
 }

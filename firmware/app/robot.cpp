@@ -27,7 +27,8 @@ Robot::Robot(const RobotHal& hal)
       motion_(hal.wheels),
       dribbler_(hal.dribbler),
       ball_sense_(hal.ir),
-      kicker_(KickerIo{hal.booster, hal.solenoids, hal.analog}) {}
+      kicker_(KickerIo{hal.booster, hal.solenoids, hal.analog}),
+      keeper_(hal.param_flash) {}
 
 bool Robot::configure(const RobotConfig& config, hal::Micros now_us) {
     configured_ = false;
@@ -41,8 +42,8 @@ bool Robot::configure(const RobotConfig& config, hal::Micros now_us) {
     const std::uint32_t half = t / 2;
     // Telemetry may be deferred by one tick (see tick()), so it gets one tick more slack.
     scheduler_.configure(
-        {t, t, t, config.motion.period_us, config.dribbler.period_us, config.telemetry_period_ms * 1000u},
-        {half, half, half, half, half, telemetry_slack_us(t)}, t, now_us);
+        {t, t, t, config.motion.period_us, config.dribbler.period_us, config.telemetry_period_ms * 1000u, t},
+        {half, half, half, half, half, telemetry_slack_us(t), half}, t, now_us);
     telemetry_deferred_ = false;
     bench_dribble_ = false;
     now_us_ = now_us;
@@ -150,10 +151,10 @@ ParamAnswer Robot::write_param(std::uint16_t id, float value) {
         return {ParamStatus::OutOfRange, old_value};
     }
     const float new_value = p->get(config_, readings());
-    if (p->has(ParamFlag::Persisted) &&
-        std::bit_cast<std::uint32_t>(new_value) != std::bit_cast<std::uint32_t>(old_value)) {
-        ++persisted_changes_;
-    }
+    if (!p->has(ParamFlag::Persisted)) return {ParamStatus::Ok, new_value};
+    if (std::bit_cast<std::uint32_t>(new_value) != std::bit_cast<std::uint32_t>(old_value)) ++persisted_changes_;
+    // In effect now, but it will not survive a restart: the flash is unusable.
+    if (!keeper_.usable()) return {ParamStatus::StorageError, new_value};
     return {ParamStatus::Ok, new_value};
 }
 
@@ -195,6 +196,7 @@ bool Robot::tick(hal::Micros now_us) {
     // Decoding a frame and encoding telemetry are the two costly jobs; they never share
     // a tick: telemetry waits one tick if a frame was decoded in this one.
     const auto telemetry_task = static_cast<std::size_t>(RobotTask::Telemetry);
+    bool light_tick = link_.packets_this_step() == 0;
     if (scheduler_.due(telemetry_task, now_us)) {
         if (link_.packets_this_step() > 0 && !telemetry_deferred_) {
             telemetry_deferred_ = true;
@@ -203,8 +205,11 @@ bool Robot::tick(hal::Micros now_us) {
             (void)link_.send_telemetry(telemetry(), now_us);  // a skipped packet is counted by the link
             scheduler_.ran(telemetry_task, now_us);
             telemetry_deferred_ = false;
+            light_tick = false;
         }
     }
+    // Starting a store encodes the whole block: only in a tick with room for it.
+    run(RobotTask::Params, [&] { keeper_.step(now_us, config_, persisted_changes_, light_tick); });
     return on_time;
 }
 
@@ -220,6 +225,7 @@ std::uint16_t Robot::faults() const {
     add(RobotFault::DribblerFault, dribbler_.status().fault);
     add(RobotFault::BatteryLow, battery_V_ < config_.battery_low_V);
     add(RobotFault::LinkLost, !link_.ok());
+    add(RobotFault::ParameterStoreFailed, keeper_.status().store_failed);
     return f;
 }
 

@@ -17,6 +17,8 @@
 //     reconfigure(); if the module refuses, the old value stays (OutOfRange).
 // The wheels move only on command frames: without one for the failsafe timeout they
 // brake to zero, even while bench frames keep the link (and the kicker's charge) up.
+// Persisted parameters are stored by the ParamKeeper (params/param_keeper.hpp), stepped
+// here on its own task, in ticks that neither decoded a frame nor sent telemetry.
 #include <cstdint>
 
 #include "app/robot_config.hpp"
@@ -26,6 +28,7 @@
 #include "kicker/kicker.hpp"
 #include "link/link.hpp"
 #include "motion/motion_controller.hpp"
+#include "params/param_keeper.hpp"
 #include "params/param_table.hpp"
 #include "rd/codec/bench_frames.hpp"
 #include "rd/codec/telemetry_frame.hpp"
@@ -40,9 +43,10 @@ struct RobotHal {
     hal::Booster& booster;
     hal::Solenoids& solenoids;
     hal::Uart& uart;
+    hal::ParamFlash& param_flash;
 };
 
-enum class RobotTask : std::uint8_t { Link = 0, BallSense, Kicker, Motion, Dribbler, Telemetry, Count };
+enum class RobotTask : std::uint8_t { Link = 0, BallSense, Kicker, Motion, Dribbler, Telemetry, Params, Count };
 inline constexpr std::size_t kRobotTaskCount = static_cast<std::size_t>(RobotTask::Count);
 inline constexpr std::uint32_t kMaxBenchDribble_ms = 10000;
 
@@ -57,6 +61,10 @@ class Robot {
    public:
     explicit Robot(const RobotHal& hal);
 
+    // Start-up, before configure(): the stored parameters into `config` (unchanged
+    // unless Loaded). False from configure_storage: the journal refuses the flash.
+    [[nodiscard]] bool configure_storage(const ParamKeeperConfig& config) { return keeper_.configure(config); }
+    [[nodiscard]] ParamBoot load_params(RobotConfig& config) { return keeper_.load(config); }
     // Configures every module; false (robot stays inert) if any refuses its config.
     [[nodiscard]] bool configure(const RobotConfig& config, hal::Micros now_us);
     // Faults known at start-up (watchdog reset, parameter store), carried in telemetry.
@@ -72,12 +80,11 @@ class Robot {
     [[nodiscard]] ParamAnswer write_param(std::uint16_t id, float value);
     // The configuration in effect, with every applied parameter write.
     [[nodiscard]] const RobotConfig& config() const { return config_; }
-    // Persisted parameters: a counter of applied writes that changed one, for the
-    // layer that stores the block (encode_param_block(config())). It stores, then
-    // calls params_stored() with the count it stored; dirty until it catches up.
+    // Persisted parameters: a counter of applied writes that changed one; the keeper
+    // stores the block until it has caught up with it.
     [[nodiscard]] std::uint32_t persisted_changes() const { return persisted_changes_; }
-    [[nodiscard]] bool params_dirty() const { return persisted_changes_ != stored_changes_; }
-    void params_stored(std::uint32_t changes) { stored_changes_ = changes; }
+    [[nodiscard]] bool params_dirty() const { return persisted_changes_ != keeper_.status().stored_generation; }
+    [[nodiscard]] const ParamKeeper& param_keeper() const { return keeper_; }
     [[nodiscard]] bool bench_dribbling() const { return bench_dribble_; }
 
     [[nodiscard]] const Link& link() const { return link_; }
@@ -101,6 +108,7 @@ class Robot {
     Dribbler dribbler_;
     BallSense ball_sense_;
     Kicker kicker_;
+    ParamKeeper keeper_;
     Scheduler<kRobotTaskCount> scheduler_{};
     RobotConfig config_{};
     bool configured_ = false;
@@ -110,7 +118,6 @@ class Robot {
     hal::Micros now_us_ = 0;  // of the last configure or tick
     std::uint32_t ticks_ = 0;
     std::uint32_t persisted_changes_ = 0;
-    std::uint32_t stored_changes_ = 0;
     bool bench_dribble_ = false;
     hal::Micros bench_dribble_until_us_ = 0;
 };

@@ -131,14 +131,18 @@ JournalLoad ParamJournal::load(std::span<std::uint8_t> out, std::size_t& size) {
 }
 
 void ParamJournal::build_record(std::span<const std::uint8_t> payload, std::uint32_t sequence) {
-    std::fill(record_.begin(), record_.end(), std::uint8_t{0xFF});
-    codec::ByteWriter w(std::span<std::uint8_t>(record_).first(slot_bytes_));
-    w.u16(kRecordMagic);
-    w.u32(sequence);
-    w.u16(static_cast<std::uint16_t>(payload.size()));
-    for (const std::uint8_t b : payload) w.u8(b);
-    w.u16(codec::crc16_ccitt_false(w.written()));
-    record_units_ = static_cast<std::uint32_t>((w.size() + program_unit_ - 1) / program_unit_);
+    codec::ByteWriter header(std::span<std::uint8_t>(record_).first(kJournalRecordOverheadBytes - 2));
+    header.u16(kRecordMagic);
+    header.u32(sequence);
+    header.u16(static_cast<std::uint16_t>(payload.size()));
+    const auto body_end = std::copy(payload.begin(), payload.end(), record_.begin() + header.size());
+    const auto length = static_cast<std::size_t>(body_end - record_.begin());
+    const std::uint16_t crc = codec::crc16_ccitt_false(std::span<const std::uint8_t>(record_).first(length));
+    record_[length] = static_cast<std::uint8_t>(crc >> 8);
+    record_[length + 1] = static_cast<std::uint8_t>(crc);
+    record_units_ = static_cast<std::uint32_t>((length + 2 + program_unit_ - 1) / program_unit_);
+    std::fill(record_.begin() + static_cast<std::ptrdiff_t>(length + 2),
+              record_.begin() + static_cast<std::ptrdiff_t>(record_units_ * program_unit_), std::uint8_t{0xFF});
 }
 
 JournalError ParamJournal::begin_store(std::span<const std::uint8_t> payload, hal::Micros now_us) {

@@ -16,6 +16,7 @@ const char* to_string(RobotFault fault) {
         case RobotFault::LinkLost: return "link-lost";
         case RobotFault::WatchdogReset: return "watchdog-reset";
         case RobotFault::ParameterStoreCorrupt: return "parameter-store-corrupt";
+        case RobotFault::ParameterStoreFailed: return "parameter-store-failed";
         case RobotFault::Count: break;
     }
     return "unknown-fault";

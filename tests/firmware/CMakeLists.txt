@@ -17,6 +17,7 @@ add_executable(firmware_tests
     app/robot_test.cpp
     app/robot_params_test.cpp
     app/robot_bench_test.cpp
+    app/robot_param_store_test.cpp
 )
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(firmware_tests PRIVATE rd_firmware rd_hal_doubles rd_cpputest)
@@ -24,7 +25,7 @@ rd_target_defaults(firmware_tests)
 rd_add_cpputest(firmware_tests GROUPS
     PidController Encoder Kinematics MotionController Dribbler BallSense
     KickerTable Kicker KickerProperty Link LinkHostFrames ParamTable ParamBlock ParamJournal Robot RobotParams
-    RobotBench)
+    RobotBench RobotParamStore)
 if(RD_SANITIZE)
     # The firmware is built without RTTI by design; UBSan's vptr check needs the
     # typeinfo of every polymorphic class it sees, so it cannot apply to these tests.

@@ -27,7 +27,8 @@ rd_add_test(firmware-on-sim COMMAND firmware_on_sim)
 rd_add_test(firmware-tick-cycles
     COMMAND ${CMAKE_COMMAND} -DRUN=${RD_SH2A_RUN} -DIDLE=$<TARGET_FILE:tick_cost_idle>
             -DTYPICAL=$<TARGET_FILE:tick_cost_typical> -DFRAMES=$<TARGET_FILE:tick_cost_frames>
-            -DTELEMETRY=$<TARGET_FILE:tick_cost_telemetry> -DPARAMS=$<TARGET_FILE:tick_cost_params>
+            -DTELEMETRY=$<TARGET_FILE:tick_cost_telemetry> -DPARAMS=$<TARGET_FILE:tick_cost_params> -DENCODE=$<TARGET_FILE:tick_cost_encode>
+            -DSTORE=$<TARGET_FILE:tick_cost_store>
             -DPLANT=$<TARGET_FILE:tick_cost_plant> -DTICKS=${RD_TICK_COST_TICKS} -DLIMIT=10000
             -P ${CMAKE_CURRENT_SOURCE_DIR}/measure_tick_cycles.cmake)
 

@@ -46,7 +46,8 @@ void trace(const rd::sim::Scenario& s) {
 
 int main() {
     // A local, not a global: newlib's SH crt0 calls main without running constructors.
-    rd::sim::Scenario s;
+    rd::sim::SimParamFlash flash;
+    rd::sim::Scenario s(flash);
     s.uart.capture = true;
     check(s.configure(), "robot configures");
     rd::codec::RobotCommand drive{};
@@ -94,6 +95,7 @@ int main() {
               reply.value == 180.0f && reply.sequence == bench_sequence,
           "the reply says kicker.target = 180 V, ok");
     check(s.robot.kicker().status().target_V == 180.0f, "the kicker's target is 180 V");
+    check(s.boot == rd::fw::ParamBoot::Defaults, "a new robot starts on the built-in parameters");
     check(s.robot.persisted_changes() == 1, "one persisted change for the store");
     const rd::codec::ParamRead read{1, ++bench_sequence, 4, 0x0211};  // kick.straight.c1
     encoded = rd::codec::encode_param_read(read, frame);
@@ -149,6 +151,16 @@ int main() {
     check(s.kicker_hw.charge_during_pulse == 0, "never charging during a pulse");
     check(s.watchdog.feeds == ticks, "watchdog fed every tick");
     trace(s);
+
+    // The write was stored in the parameter flash: a restarted robot comes up with it.
+    const auto& journal = s.robot.param_keeper().journal();
+    check(journal.counters.stores_committed == 1 && !s.robot.params_dirty(), "the change was stored once");
+    check(flash.erases == 1 && flash.programs == 26, "one erase, one 26-unit record (10 + 192 bytes)");
+    rd::sim::Scenario restarted(flash);
+    check(restarted.configure(), "the restarted robot configures");
+    check(restarted.boot == rd::fw::ParamBoot::Loaded, "it loads the stored parameters");
+    check(restarted.robot.config().kicker.target_V == 180.0f, "with kicker.target = 180 V");
+    check(restarted.robot.config().link.robot_id == 4, "and its own robot id");
 
     char line[200];
     std::snprintf(line, sizeof line,

@@ -3,8 +3,9 @@
 # where the plant program runs only the simulated hardware for N ticks. Fails if the
 # typical tick, a tick that decodes a frame, or a tick that encodes telemetry is over
 # LIMIT cycles (the robot never does both in one tick), or a tick that handles a
-# parameter write (decode, apply, reply) is.
-# Inputs: RUN, IDLE, TYPICAL, FRAMES, TELEMETRY, PARAMS, PLANT, TICKS, LIMIT.
+# parameter write (decode, apply, reply) is, or a typical tick that also does either
+# half of starting a parameter store (encode the block; hand it to the journal).
+# Inputs: RUN, IDLE, TYPICAL, FRAMES, TELEMETRY, PARAMS, ENCODE, STORE, PLANT, TICKS, LIMIT.
 function(cycles_of program out_var)
     execute_process(COMMAND ${RUN} -v ${program} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
@@ -29,23 +30,31 @@ cycles_of(${TYPICAL} typical)
 cycles_of(${FRAMES} frames)
 cycles_of(${TELEMETRY} telem)
 cycles_of(${PARAMS} params)
+cycles_of(${ENCODE} encode)
+cycles_of(${STORE} store)
 cycles_of(${PLANT} plant)
 math(EXPR plant_per_tick "(${plant} - ${idle}) / ${TICKS}")
 math(EXPR typical_per_tick "(${typical} - ${idle}) / ${TICKS} - ${plant_per_tick}")
 math(EXPR frames_per_tick "(${frames} - ${idle}) / ${TICKS} - ${plant_per_tick}")
 math(EXPR telem_per_tick "(${telem} - ${idle}) / ${TICKS} - ${plant_per_tick}")
 math(EXPR params_per_tick "(${params} - ${idle}) / ${TICKS} - ${plant_per_tick}")
+math(EXPR encode_per_tick "(${encode} - ${idle}) / ${TICKS} - ${plant_per_tick}")
+math(EXPR store_per_tick "(${store} - ${idle}) / ${TICKS} - ${plant_per_tick}")
 math(EXPR typical_insns "(${typical_insns} - ${plant_insns}) / ${TICKS}")
 math(EXPR frames_insns "(${frames_insns} - ${plant_insns}) / ${TICKS}")
 math(EXPR telem_insns "(${telem_insns} - ${plant_insns}) / ${TICKS}")
 math(EXPR params_insns "(${params_insns} - ${plant_insns}) / ${TICKS}")
+math(EXPR encode_insns "(${encode_insns} - ${plant_insns}) / ${TICKS}")
+math(EXPR store_insns "(${store_insns} - ${plant_insns}) / ${TICKS}")
 message("firmware tick on the SH2A simulator (hardware model's ${plant_per_tick} cycles/tick subtracted):")
 message("  typical (frame every 16 ms, telemetry every 100 ms): ${typical_per_tick} cycles, ${typical_insns} instructions")
 message("  frame   (a command frame decoded every tick):         ${frames_per_tick} cycles, ${frames_insns} instructions")
 message("  telem   (telemetry encoded every tick):               ${telem_per_tick} cycles, ${telem_insns} instructions")
 message("  params  (a parameter write handled every tick):       ${params_per_tick} cycles, ${params_insns} instructions")
+message("  encode  (typical, plus encoding the parameter block):  ${encode_per_tick} cycles, ${encode_insns} instructions")
+message("  store   (typical, plus starting the journal's store): ${store_per_tick} cycles, ${store_insns} instructions")
 message("  limit ${LIMIT} cycles")
 if(typical_per_tick GREATER LIMIT OR frames_per_tick GREATER LIMIT OR telem_per_tick GREATER LIMIT OR
-   params_per_tick GREATER LIMIT)
+   params_per_tick GREATER LIMIT OR encode_per_tick GREATER LIMIT OR store_per_tick GREATER LIMIT)
     message(FATAL_ERROR "a tick costs more than ${LIMIT} cycles")
 endif()

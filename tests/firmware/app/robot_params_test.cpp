@@ -90,7 +90,7 @@ TEST(RobotParams, PersistedChangesAreCountedForTheStore) {
     CHECK(rig.robot.params_dirty());
     (void)rig.robot.write_param(0x0211, 0.4f);  // the same value: nothing to store
     LONGS_EQUAL(2, rig.robot.persisted_changes());
-    rig.robot.params_stored(rig.robot.persisted_changes());
+    for (int i = 0; i < 400 && rig.robot.params_dirty(); ++i) CHECK(rig.tick());  // the keeper stores them
     CHECK_FALSE(rig.robot.params_dirty());
     // What the store would write holds the new values.
     RobotConfig loaded{};

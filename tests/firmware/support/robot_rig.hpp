@@ -8,6 +8,7 @@
 #include "rd/hal/doubles/fake_ir_pairs.hpp"
 #include "rd/hal/doubles/fake_kicker_io.hpp"
 #include "rd/hal/doubles/fake_motors.hpp"
+#include "rd/hal/doubles/fake_param_flash.hpp"
 #include "rd/hal/doubles/fake_system.hpp"
 #include "rd/hal/doubles/fake_uart.hpp"
 #include "support/radio.hpp"
@@ -26,8 +27,20 @@ struct RobotRig {
     hal::doubles::FakeClock clock;
     hal::doubles::FakeWatchdog watchdog;
     std::array<MotorPlant, 4> plants{};
-    Robot robot{RobotHal{wheels, dribbler, ir, analog, booster, solenoids, uart}};
+    hal::doubles::FakeParamFlash own_flash;
+    hal::doubles::FakeParamFlash& param_flash;  // own_flash, or one shared with an earlier rig (a restart)
+    Robot robot{RobotHal{wheels, dribbler, ir, analog, booster, solenoids, uart, param_flash}};
     std::uint16_t sequence = 0;
+    // What start-up made of the parameter flash (over a default configuration).
+    bool storage_configured = false;
+    ParamBoot boot = ParamBoot::FlashError;
+    RobotConfig loaded{};
+
+    RobotRig() : RobotRig(own_flash) {}
+    explicit RobotRig(hal::doubles::FakeParamFlash& flash) : param_flash(flash) {
+        storage_configured = robot.configure_storage({});
+        boot = robot.load_params(loaded);
+    }
 
     // Advances the plants by one tick, then runs one main-loop pass.
     bool tick() {

@@ -18,6 +18,7 @@ enum class RobotFault : std::uint8_t {
     LinkLost,               // failsafe active: no valid command within the timeout
     WatchdogReset,          // the last reset was caused by the watchdog
     ParameterStoreCorrupt,  // non-volatile parameters failed their check; defaults in use
+    ParameterStoreFailed,   // a changed parameter could not be stored: it is lost at the next restart
     Count
 };
 

@@ -135,6 +135,7 @@ class FakeParamFlash final : public ParamFlash {
         cut_countdown_ = n;
         cut_damage_ = damage;
     }
+    void power_off() { dead_ = true; }
     void power_on() {
         dead_ = false;
         hung_ = false;

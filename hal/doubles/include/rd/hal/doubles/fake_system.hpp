@@ -1,10 +1,6 @@
 #pragma once
-// Clock, watchdog and parameter-store doubles.
-#include <algorithm>
-#include <array>
-
+// Clock and watchdog doubles (the parameter flash: fake_param_flash.hpp).
 #include "rd/hal/clock.hpp"
-#include "rd/hal/param_store.hpp"
 #include "rd/hal/watchdog.hpp"
 
 namespace rd::hal::doubles {
@@ -29,27 +25,6 @@ class FakeWatchdog final : public Watchdog {
 
     unsigned feeds_ = 0;
     bool watchdog_reset_ = false;
-};
-
-class FakeParamStore final : public ParamStore {
-   public:
-    static constexpr std::size_t kCapacity = 256;
-
-    std::size_t capacity() override { return kCapacity; }
-    std::size_t load(std::span<std::uint8_t> out) override {
-        const std::size_t n = std::min(out.size(), size_);
-        std::copy_n(block_.begin(), n, out.begin());
-        return n;
-    }
-    bool store(std::span<const std::uint8_t> block) override {
-        if (block.size() > kCapacity) return false;
-        std::copy(block.begin(), block.end(), block_.begin());
-        size_ = block.size();
-        return true;
-    }
-
-    std::array<std::uint8_t, kCapacity> block_{};
-    std::size_t size_ = 0;
 };
 
 }  // namespace rd::hal::doubles
