@@ -6,9 +6,10 @@ add_executable(gen5_flash_tests
     gen5/fcu_model.cpp
     gen5/fcu_model_test.cpp
     gen5/fcu_data_flash_test.cpp
+    gen5/fcu_journal_test.cpp
 )
 target_include_directories(gen5_flash_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gen5 ${PROJECT_SOURCE_DIR}/boards/gen5)
-target_link_libraries(gen5_flash_tests PRIVATE rd_hal rd_cpputest)
+target_link_libraries(gen5_flash_tests PRIVATE rd_hal rd_firmware rd_cpputest)
 rd_target_defaults(gen5_flash_tests)
 rd_add_cpputest(gen5_flash_tests GROUPS
-    FcuInit FcuErase FcuProgram FcuRead FcuBlankCheck FcuBusy FcuArguments FcuErrors FcuAbort FcuModel)
+    FcuInit FcuErase FcuProgram FcuRead FcuBlankCheck FcuBusy FcuArguments FcuErrors FcuAbort FcuModel FcuJournal)
