@@ -35,6 +35,7 @@ const char* to_string(JournalError error) {
         case JournalError::Timeout: return "timeout";
         case JournalError::FlashError: return "flash-error";
         case JournalError::VerifyFailed: return "verify-failed";
+        case JournalError::Exhausted: return "exhausted";
     }
     return "?";
 }
@@ -67,6 +68,7 @@ std::size_t ParamJournal::record_valid(std::span<const std::uint8_t> slot, std::
     codec::ByteReader r(slot);
     if (r.u16() != kRecordMagic) return 0;
     sequence = r.u32();
+    if (sequence == 0 || sequence > kJournalLastSequence) return 0;
     const std::size_t length = r.u16();
     if (length == 0 || length > config_.max_payload_bytes) return 0;
     const std::size_t crc_at = kJournalRecordOverheadBytes - 2 + length;
@@ -150,6 +152,7 @@ JournalError ParamJournal::begin_store(std::span<const std::uint8_t> payload, ha
     if (!loaded_) return JournalError::NotLoaded;
     if (phase_ != Phase::Idle) return JournalError::Busy;
     if (payload.empty() || payload.size() > config_.max_payload_bytes) return JournalError::WrongSize;
+    if (status_.have_record && status_.sequence >= kJournalLastSequence) return JournalError::Exhausted;
     target_sequence_ = status_.have_record ? status_.sequence + 1 : 1;
     build_record(payload, target_sequence_);
     status_.busy = true;

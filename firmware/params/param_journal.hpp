@@ -9,6 +9,8 @@
 // once it has been read back. Erase and program are stepped from the 1 kHz loop
 // (one flash operation at a time, with timeouts), so storing never stalls control.
 //
+// Sequences run from 1 to kJournalLastSequence; a record claiming 0 or more is damaged.
+//
 // Each record sits in a fixed-size slot (room for the largest payload) and is
 // programmed up to its last byte, padded with 0xFF to whole program units; big-endian:
 //   magic u16 "PJ" | sequence u32 | payload length u16 | payload | CRC-16 (over all before it)
@@ -23,6 +25,7 @@ namespace rd::fw {
 
 inline constexpr std::size_t kJournalMaxRecordBytes = 384;
 inline constexpr std::size_t kJournalRecordOverheadBytes = 2 + 4 + 2 + 2;
+inline constexpr std::uint32_t kJournalLastSequence = 0xFFFFFFFEu;
 
 struct JournalConfig {
     std::uint8_t first_sector = 0;  // the journal owns first_sector and first_sector + 1
@@ -42,6 +45,7 @@ enum class JournalError : std::uint8_t {
     Timeout,       // the flash did not finish in time (aborted)
     FlashError,    // the flash refused or failed an operation (see last_flash)
     VerifyFailed,  // the record read back differs
+    Exhausted,     // the newest record has the last sequence number (after 4e9 stores)
 };
 
 [[nodiscard]] const char* to_string(JournalLoad result);

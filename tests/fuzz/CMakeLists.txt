@@ -26,6 +26,11 @@ rd_add_fuzzer(fuzz_frame_decoders frame_decoders_fuzz.cpp)
 rd_add_fuzzer(fuzz_modem_receiver modem_receiver_fuzz.cpp)
 rd_add_fuzzer(fuzz_vision_packet vision_packet_fuzz.cpp LIBS rd_perception MAX_LEN 2048)
 rd_add_fuzzer(fuzz_log_reader log_reader_fuzz.cpp LIBS rd_perception rd_log MAX_LEN 2048)
+rd_add_fuzzer(fuzz_param_block param_block_fuzz.cpp LIBS rd_firmware MAX_LEN 256)
+rd_add_fuzzer(fuzz_param_journal param_journal_fuzz.cpp LIBS rd_firmware MAX_LEN 520)
+# The firmware is built without RTTI, which UBSan's vptr check needs.
+target_compile_options(fuzz_param_block PRIVATE -fno-sanitize=vptr)
+target_compile_options(fuzz_param_journal PRIVATE -fno-sanitize=vptr)
 
 # Valid packets and logs as starting points for the perception fuzzers.
 add_executable(fuzz_make_seeds make_seeds.cpp)

@@ -388,3 +388,59 @@ TEST(ParamJournal, PowerCutAtAnyOperationLosesNothing) {
     CHECK(new_landed > 0);  // a record whose last unit landed is kept, unverified
     CHECK(old_kept > new_landed);
 }
+
+namespace {
+
+// Programs a record by hand (as a damaged or foreign flash might hold one).
+void program_record(FakeParamFlash& flash, std::uint32_t offset, std::uint32_t sequence,
+                    const std::vector<std::uint8_t>& body) {
+    std::vector<std::uint8_t> r{0x50,
+                                0x4A,
+                                static_cast<std::uint8_t>(sequence >> 24),
+                                static_cast<std::uint8_t>(sequence >> 16),
+                                static_cast<std::uint8_t>(sequence >> 8),
+                                static_cast<std::uint8_t>(sequence),
+                                0,
+                                static_cast<std::uint8_t>(body.size())};
+    r.insert(r.end(), body.begin(), body.end());
+    const std::uint16_t crc = rd::codec::crc16_ccitt_false(r);
+    r.push_back(static_cast<std::uint8_t>(crc >> 8));
+    r.push_back(static_cast<std::uint8_t>(crc));
+    r.resize((r.size() + 7) / 8 * 8, 0xFF);
+    for (std::size_t at = 0; at < r.size(); at += 8) {
+        CHECK(flash.start_program(offset + static_cast<std::uint32_t>(at),
+                                  std::span<const std::uint8_t>(r).subspan(at, 8)) == FlashStatus::Ok);
+        FlashStatus st = FlashStatus::Busy;
+        while (st == FlashStatus::Busy) st = flash.poll();
+        CHECK(st == FlashStatus::Ok);
+    }
+}
+
+}  // namespace
+
+TEST(ParamJournal, SequencesZeroAndAllOnesAreDamagedNotNewest) {
+    FakeParamFlash flash(kSmallSectors);
+    program_record(flash, 0, 7, payload(7));
+    program_record(flash, 56, 0xFFFFFFFFu, payload(99));
+    program_record(flash, 112, 0, payload(98));
+    std::vector<std::uint8_t> out;
+    CHECK(reboot_load(flash, out) == JournalLoad::Ok);
+    CHECK(out == payload(7));
+    Session s(flash);
+    CHECK(s.load(out) == JournalLoad::Ok);
+    LONGS_EQUAL(2, s.journal.status().counters.damaged_slots_seen);
+    CHECK(s.store(payload(8)) == JournalError::None);
+    LONGS_EQUAL(8, s.journal.status().sequence);
+}
+
+TEST(ParamJournal, TheLastSequenceNumberEndsTheJournalWithoutLosingTheBlock) {
+    FakeParamFlash flash(kSmallSectors);
+    program_record(flash, 0, rd::fw::kJournalLastSequence - 1, payload(1));
+    Session s(flash);
+    std::vector<std::uint8_t> out;
+    CHECK(s.load(out) == JournalLoad::Ok);
+    CHECK(s.store(payload(2)) == JournalError::None);
+    CHECK(s.journal.begin_store(payload(3), 0) == JournalError::Exhausted);
+    CHECK(reboot_load(flash, out) == JournalLoad::Ok);
+    CHECK(out == payload(2));
+}
