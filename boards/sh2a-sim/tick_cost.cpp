@@ -8,6 +8,7 @@
 #include "params/param_journal.hpp"
 #include "rd/codec/bench_frames.hpp"
 #include "scenario.hpp"
+#include "stack_watermark.hpp"
 
 #ifndef RD_TICKS
 #error "RD_TICKS must be defined"
@@ -66,6 +67,8 @@ class RefusingFlash final : public rd::hal::ParamFlash {
 }  // namespace
 
 int main() {
+    // Everything below main's frame from here to the report: configure, load, ticks.
+    const std::uintptr_t stack_from = rd::sim::paint_stack();
     // A local, not a global: newlib's SH crt0 calls main without running constructors.
     rd::sim::SimParamFlash flash;
     rd::sim::Scenario s(flash);
@@ -130,15 +133,17 @@ int main() {
             }
         }
     }
-    char line[160];
+    const std::size_t stack_bytes = rd::sim::stack_high_water_bytes(stack_from);
+    char line[200];
     std::snprintf(line, sizeof line,
                   "tick_cost: %d ticks (worst=%d plant_only=%d), accepted %lu frames, %lu parameter writes, sent %lu "
-                  "telemetry, %lu replies, %u late\n",
+                  "telemetry, %lu replies, %u late; stack high-water %lu bytes\n",
                   RD_TICKS, RD_WORST_CASE, RD_PLANT_ONLY,
                   static_cast<unsigned long>(s.robot.link().status().counters.accepted),
                   static_cast<unsigned long>(s.robot.link().status().counters.param_writes),
                   static_cast<unsigned long>(s.robot.link().status().counters.telemetry_sent),
-                  static_cast<unsigned long>(s.robot.link().status().counters.replies_sent), late);
+                  static_cast<unsigned long>(s.robot.link().status().counters.replies_sent), late,
+                  static_cast<unsigned long>(stack_bytes));
     rd::sim::record(line);
     if (block_size != rd::fw::kMaxParamBlockBytes) return 4;
     if (RD_WORST_CASE == 5 && store_probe.status().counters.stores_failed != static_cast<std::uint32_t>(RD_TICKS))

@@ -23,13 +23,16 @@ target_link_libraries(firmware_on_sim PRIVATE rd_board_sh2a_sim)
 rd_freestanding(firmware_on_sim)
 rd_add_test(firmware-on-sim COMMAND firmware_on_sim)
 
-# Cycles of one full 1 kHz tick (all modules) on the simulator; limit 10,000.
+# Cycles of one full 1 kHz tick (all modules) on the simulator; limit 10,000. Also the
+# stack high-water mark: at most 2 KiB of gen5's 3 KiB stack (the rest for its reset
+# and main frames, and margin).
 rd_add_test(firmware-tick-cycles
     COMMAND ${CMAKE_COMMAND} -DRUN=${RD_SH2A_RUN} -DIDLE=$<TARGET_FILE:tick_cost_idle>
             -DTYPICAL=$<TARGET_FILE:tick_cost_typical> -DFRAMES=$<TARGET_FILE:tick_cost_frames>
             -DTELEMETRY=$<TARGET_FILE:tick_cost_telemetry> -DPARAMS=$<TARGET_FILE:tick_cost_params> -DENCODE=$<TARGET_FILE:tick_cost_encode>
             -DSTORE=$<TARGET_FILE:tick_cost_store>
             -DPLANT=$<TARGET_FILE:tick_cost_plant> -DTICKS=${RD_TICK_COST_TICKS} -DLIMIT=10000
+            -DSTACK_LIMIT=2048
             -P ${CMAKE_CURRENT_SOURCE_DIR}/measure_tick_cycles.cmake)
 
 # The gen5 image: flash <= 64 KiB, RAM (data + bss + stack) <= 16 KiB, no heap, no

@@ -5,7 +5,10 @@
 # LIMIT cycles (the robot never does both in one tick), or a tick that handles a
 # parameter write (decode, apply, reply) is, or a typical tick that also does either
 # half of starting a parameter store (encode the block; hand it to the journal).
-# Inputs: RUN, IDLE, TYPICAL, FRAMES, TELEMETRY, PARAMS, ENCODE, STORE, PLANT, TICKS, LIMIT.
+# Each program also reports its stack high-water mark below main (start-up and every
+# tick it ran, measured by painting the stack); the largest must be <= STACK_LIMIT.
+# Inputs: RUN, IDLE, TYPICAL, FRAMES, TELEMETRY, PARAMS, ENCODE, STORE, PLANT, TICKS, LIMIT,
+# STACK_LIMIT.
 function(cycles_of program out_var)
     execute_process(COMMAND ${RUN} -v ${program} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
@@ -20,11 +23,19 @@ function(cycles_of program out_var)
     if(all MATCHES "# instructions executed[ \t]+([0-9,]+)")
         string(REPLACE "," "" insns "${CMAKE_MATCH_1}")
     endif()
-    message("${program}: ${n} cycles, ${insns} instructions")
+    set(stack 0)
+    if(all MATCHES "stack high-water ([0-9]+) bytes")
+        set(stack ${CMAKE_MATCH_1})
+    endif()
+    if(stack GREATER stack_max)
+        set(stack_max ${stack} PARENT_SCOPE)
+    endif()
+    message("${program}: ${n} cycles, ${insns} instructions, stack ${stack} B")
     set(${out_var} ${n} PARENT_SCOPE)
     set(${out_var}_insns ${insns} PARENT_SCOPE)
 endfunction()
 
+set(stack_max 0)
 cycles_of(${IDLE} idle)
 cycles_of(${TYPICAL} typical)
 cycles_of(${FRAMES} frames)
@@ -54,6 +65,10 @@ message("  params  (a parameter write handled every tick):       ${params_per_ti
 message("  encode  (typical, plus encoding the parameter block):  ${encode_per_tick} cycles, ${encode_insns} instructions")
 message("  store   (typical, plus starting the journal's store): ${store_per_tick} cycles, ${store_insns} instructions")
 message("  limit ${LIMIT} cycles")
+message("stack high-water below main, largest of all programs: ${stack_max} B (limit ${STACK_LIMIT} B)")
+if(stack_max EQUAL 0 OR stack_max GREATER STACK_LIMIT)
+    message(FATAL_ERROR "stack high-water ${stack_max} B is missing or over ${STACK_LIMIT} B")
+endif()
 if(typical_per_tick GREATER LIMIT OR frames_per_tick GREATER LIMIT OR telem_per_tick GREATER LIMIT OR
    params_per_tick GREATER LIMIT OR encode_per_tick GREATER LIMIT OR store_per_tick GREATER LIMIT)
     message(FATAL_ERROR "a tick costs more than ${LIMIT} cycles")
