@@ -26,7 +26,8 @@ Result<TeamInfo, RefereeError> convert(const proto::Referee::TeamInfo& t) {
     out.timeouts_left = t.timeouts();
     out.timeout_time_us = t.timeout_time();
     out.goalkeeper_id = static_cast<std::uint8_t>(t.goalkeeper());
-    out.can_place_ball = !t.has_can_place_ball() || t.can_place_ball();
+    out.can_place_ball = (!t.has_can_place_ball() || t.can_place_ball()) && !t.ball_placement_failures_reached();
+    out.bot_substitution_intent = t.bot_substitution_intent();
     if (t.has_max_allowed_bots()) out.max_allowed_bots = t.max_allowed_bots();
     return out;
 }
@@ -40,6 +41,7 @@ void fill(proto::Referee::TeamInfo& out, const TeamInfo& t) {
     out.set_timeout_time(t.timeout_time_us);
     out.set_goalkeeper(t.goalkeeper_id);
     out.set_can_place_ball(t.can_place_ball);
+    if (t.bot_substitution_intent) out.set_bot_substitution_intent(true);
     if (t.max_allowed_bots) out.set_max_allowed_bots(*t.max_allowed_bots);
 }
 
@@ -119,6 +121,8 @@ Result<RefereeMessage, RefereeError> decode_referee(std::span<const std::uint8_t
     if (r.has_blue_team_on_positive_half()) m.blue_team_on_positive_half = r.blue_team_on_positive_half();
     if (r.has_next_command()) m.next_command = static_cast<Command>(r.next_command());
     if (r.has_current_action_time_remaining()) m.current_action_time_remaining_us = r.current_action_time_remaining();
+    if (r.source_identifier().size() > kMaxTeamNameBytes) return fail(RefereeError::BadValue, "source id too long");
+    m.source_identifier = r.source_identifier();
     return m;
 }
 
@@ -138,7 +142,10 @@ std::vector<std::uint8_t> encode_referee(const RefereeMessage& m) {
     }
     if (m.blue_team_on_positive_half) r.set_blue_team_on_positive_half(*m.blue_team_on_positive_half);
     if (m.next_command) r.set_next_command(static_cast<proto::Referee::Command>(*m.next_command));
-    if (m.current_action_time_remaining_us) r.set_current_action_time_remaining(*m.current_action_time_remaining_us);
+    if (m.current_action_time_remaining_us) {
+        r.set_current_action_time_remaining(static_cast<std::int32_t>(*m.current_action_time_remaining_us));
+    }
+    if (!m.source_identifier.empty()) r.set_source_identifier(m.source_identifier);
     std::vector<std::uint8_t> bytes(r.ByteSizeLong());
     (void)r.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
     return bytes;

@@ -1,5 +1,6 @@
 // The Referee message: round trip, conversion, refusals; and the game-state machine
 // the soccer module plays by.
+#include <algorithm>
 #include <vector>
 
 #include "rd/referee/game_state.hpp"
@@ -71,6 +72,30 @@ TEST(RefereeMessage, RoundTrip) {
     LONGS_EQUAL(10, *d.blue.max_allowed_bots);
     CHECK_FALSE(d.blue.can_place_ball);
     CHECK(d.yellow.can_place_ball);
+}
+
+// Bytes as the game controller puts them on the wire (its .proto: int32 field 15, a
+// negative value as a 10-byte varint; string field 18; TeamInfo bools 14 and 15).
+TEST(RefereeMessage, ReadsTheGameControllersNewerAndSignedFields) {
+    auto bytes = encode_referee(message(Command::DirectFreeYellow, 7));
+    const std::vector<std::uint8_t> overrun{0x78, 0x80, 0x80, 0xFC, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x01};  // -2^16
+    bytes.insert(bytes.end(), overrun.begin(), overrun.end());
+    const std::vector<std::uint8_t> source{0x92, 0x01, 0x03, 'g', 'c', '1'};  // field 18, length 3
+    bytes.insert(bytes.end(), source.begin(), source.end());
+    // blue (field 8) again: merged into the first, adding ball_placement_failures_reached = true
+    const std::vector<std::uint8_t> blue_more{0x42, 0x02, 0x78, 0x01};
+    bytes.insert(bytes.end(), blue_more.begin(), blue_more.end());
+    const auto r = decode_referee(bytes);
+    CHECK(r.ok());
+    CHECK(*r.value().current_action_time_remaining_us == -65536);
+    STRCMP_EQUAL("gc1", r.value().source_identifier.c_str());
+    CHECK_FALSE(r.value().blue.can_place_ball);  // failures reached: it may not place the ball
+    CHECK(r.value().yellow.can_place_ball);
+    // And our encoder writes the same varint for the same value.
+    RefereeMessage m = message(Command::DirectFreeYellow, 7);
+    m.current_action_time_remaining_us = -65536;
+    const auto ours = encode_referee(m);
+    CHECK(std::search(ours.begin(), ours.end(), overrun.begin(), overrun.end()) != ours.end());
 }
 
 TEST(RefereeMessage, RefusesGarbageMissingFieldsAndBadValues) {

@@ -64,7 +64,8 @@ struct TeamInfo {
     std::uint32_t timeouts_left = 0;
     std::uint32_t timeout_time_us = 0;
     std::uint8_t goalkeeper_id = 0;
-    bool can_place_ball = true;
+    bool can_place_ball = true;  // false also once the team reached its ball placement failures
+    bool bot_substitution_intent = false;
     std::optional<std::uint32_t> max_allowed_bots;
 };
 
@@ -80,7 +81,8 @@ struct RefereeMessage {
     std::optional<Eigen::Vector2d> designated_position_m;  // vision frame
     std::optional<bool> blue_team_on_positive_half;
     std::optional<Command> next_command;
-    std::optional<std::uint64_t> current_action_time_remaining_us;
+    std::optional<std::int64_t> current_action_time_remaining_us;  // negative once the action overran
+    std::string source_identifier;                                 // of the game controller that sent it ("" if none)
 
     [[nodiscard]] const TeamInfo& team(vision::TeamColor c) const {
         return c == vision::TeamColor::Yellow ? yellow : blue;
