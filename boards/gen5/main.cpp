@@ -30,8 +30,11 @@ extern "C" int rd_gen5_main() {
     using rd::codec::RobotFault;
     std::uint16_t boot_faults = 0;
     // A robot whose stored parameters cannot be read or used runs on the built-in ones and says so.
+    // The FCU set-up and the journal's scan take milliseconds: the watchdog is fed around them.
+    watchdog.feed();
     const bool flash_ok = param_flash.init() == rd::hal::FlashStatus::Ok && robot.configure_storage({});
     const auto boot = flash_ok ? robot.load_params(config) : rd::fw::ParamBoot::FlashError;
+    watchdog.feed();
     if (boot == rd::fw::ParamBoot::Corrupt || boot == rd::fw::ParamBoot::FlashError) {
         boot_faults = static_cast<std::uint16_t>(boot_faults | fault_bit(RobotFault::ParameterStoreCorrupt));
     }
