@@ -16,6 +16,14 @@ if(RD_HOST_BUILD_DIR)
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_reports.cmake)
 endif()
 
+# The simulator traps misaligned accesses like the SH2A: so the target programs that
+# pass made none.
+add_executable(alignment_probe alignment_probe.cpp)
+rd_freestanding(alignment_probe)
+rd_add_test(simulator-traps-misaligned-access
+    COMMAND ${CMAKE_COMMAND} -DRUN=${RD_SH2A_RUN} -DPROBE=$<TARGET_FILE:alignment_probe>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_alignment_trap.cmake)
+
 # The whole firmware on the simulator against the scripted sh2a-sim board: driving,
 # charging, kick on ball contact, failsafe timing; exits non-zero on any failed check.
 add_executable(firmware_on_sim firmware_on_sim.cpp)
