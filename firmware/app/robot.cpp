@@ -70,12 +70,14 @@ void Robot::run_link(hal::Micros now_us) {
     }
     // Failsafe: without a valid frame for the timeout, brake at the bounded
     // deceleration, stop the dribbler and disarm (and discharge) the kicker. Without a
-    // command frame for the timeout (bench frames only), brake and stop the commanded
-    // dribbler speed; the kicker keeps its charge and a bench dribble may run.
+    // command frame for the timeout (bench frames only), brake, stop the commanded
+    // dribbler speed and drop the commanded kicks; the kicker keeps its charge and a
+    // bench dribble or kick may run.
     if (!link_.ok()) stop_bench_dribble();
     if (!link_.commanded()) {
         motion_.brake();
         if (!bench_dribble_) dribbler_.set_target(0.0f);
+        kicker_.disarm();
     }
     kicker_.set_link_ok(link_.ok());
 }

@@ -95,6 +95,11 @@ void Kicker::set_link_ok(bool ok) {
     }
 }
 
+void Kicker::disarm() {
+    arm_request_ = {};
+    if (!now_request_.bench) now_request_ = {};
+}
+
 KickerConditions Kicker::conditions(hal::Micros now_us, bool ball_sensed, bool pulse_active) const {
     const float v = status_.capacitor_V;
     const bool charge = charge_enable_ && link_ok_;

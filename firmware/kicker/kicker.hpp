@@ -95,6 +95,10 @@ class Kicker {
     // Without the link, pending kick requests are dropped (disarmed) and the capacitor
     // is discharged.
     void set_link_ok(bool ok);
+    // Drops the kicks command frames asked for (immediate or armed), keeping the charge
+    // and a pending bench kick: the failsafe when command frames stop but bench frames
+    // keep the link up.
+    void disarm();
     // Bench test kicks, answered in the next step() like an immediate command kick:
     // fired if one could fire (capacitor at min_kick_fraction · target or above, not
     // kicking or cooling down, no fault, link up), else refused and counted.

@@ -183,6 +183,26 @@ TEST(RobotBench, ABenchSessionKeepsTheChargeButNotTheWheels) {
     LONGS_EQUAL(1, rig.solenoids.pulses_);
 }
 
+TEST(RobotBench, AKickArmedByACommandIsDroppedWhenOnlyBenchFramesFollow) {
+    rig.analog.set(AnalogChannel::Capacitor_V, 200.0f);
+    auto c = charge();
+    c.kick = {KickKind::Straight, 6.0f, rd::codec::KickTrigger::WhenBallSensed, 5.0f};  // armed for 5 s
+    rig.send(c, 2);
+    ticks(10);
+    CHECK(kicker().state == KickerState::Armed);
+    for (int ms = 0; ms < 400; ++ms) {  // parameter reads only: the link stays up, commands stop
+        if (ms % 100 == 0) rig.send_frame(t::param_read_bytes({2, ++seq, 1, 0x0001}));
+        rig.modem_ack();
+        CHECK(rig.tick());
+    }
+    CHECK(rig.robot.link().ok());
+    CHECK(kicker().state != KickerState::Armed);
+    rig.ir.blocked_[1] = true;  // the ball arrives: no kick any more
+    ticks(20);
+    LONGS_EQUAL(0, rig.solenoids.pulses_);
+    CHECK(kicker().state == KickerState::Ready);  // still charged
+}
+
 TEST(RobotBench, DribbleRunsForItsDurationThenStops) {
     bench_dribble(300.0f, 0.5f);
     ticks(1);
