@@ -76,6 +76,24 @@ std::size_t ParamJournal::record_valid(std::span<const std::uint8_t> slot, std::
     return codec::crc16_ccitt_false(slot.first(crc_at)) == stored ? length : 0;
 }
 
+hal::FlashStatus ParamJournal::examine_slot(std::uint8_t sector_index, std::uint32_t slot, SlotContent& content) {
+    const std::uint32_t offset = slot_offset(sector_index, slot);
+    auto st = flash_.blank_check(offset, slot_bytes_, content.blank);
+    if (st != hal::FlashStatus::Ok || content.blank) return st;
+    st = flash_.read(offset, std::span<std::uint8_t>(record_).first(slot_bytes_));
+    if (st != hal::FlashStatus::Ok) return st;
+    content.length = record_valid(record_, content.sequence);
+    if (content.length == 0) return hal::FlashStatus::Ok;
+    // Programmed in ascending order: a blank last unit means the record never finished,
+    // whatever its erased cells happened to read as.
+    const auto last_unit =
+        static_cast<std::uint32_t>((kJournalRecordOverheadBytes + content.length - 1) / program_unit_);
+    bool tail_blank = false;
+    st = flash_.blank_check(offset + last_unit * program_unit_, program_unit_, tail_blank);
+    if (tail_blank) content.length = 0;
+    return st;
+}
+
 JournalLoad ParamJournal::load(std::span<std::uint8_t> out, std::size_t& size) {
     size = 0;
     if (!configured_) return JournalLoad::NotConfigured;
@@ -85,46 +103,29 @@ JournalLoad ParamJournal::load(std::span<std::uint8_t> out, std::size_t& size) {
     status_.have_record = false;
     status_.counters.valid_records_seen = 0;
     status_.counters.damaged_slots_seen = 0;
-    const auto slot_bytes = std::span<std::uint8_t>(record_).first(slot_bytes_);
     std::uint32_t best = 0;
     for (std::uint8_t s = 0; s < 2; ++s) {
         sectors_[s] = {};
         for (std::uint32_t slot = 0; slot < slots_; ++slot) {
-            bool blank = false;
-            auto st = flash_.blank_check(slot_offset(s, slot), slot_bytes_, blank);
-            if (st == hal::FlashStatus::Ok && !blank) st = flash_.read(slot_offset(s, slot), slot_bytes);
+            SlotContent content{};
+            const auto st = examine_slot(s, slot, content);
             if (st != hal::FlashStatus::Ok) {
                 status_.last_flash = st;
                 return JournalLoad::FlashError;
             }
-            if (blank) continue;
+            if (content.blank) continue;
             sectors_[s].end_slot = slot + 1;
-            std::uint32_t sequence = 0;
-            std::size_t length = record_valid(slot_bytes, sequence);
-            if (length != 0) {
-                // Programmed in ascending order: a blank last unit means the record never
-                // finished, whatever its erased cells happened to read as.
-                const std::uint32_t last_unit =
-                    static_cast<std::uint32_t>((kJournalRecordOverheadBytes + length - 1) / program_unit_);
-                bool tail_blank = false;
-                st = flash_.blank_check(slot_offset(s, slot) + last_unit * program_unit_, program_unit_, tail_blank);
-                if (st != hal::FlashStatus::Ok) {
-                    status_.last_flash = st;
-                    return JournalLoad::FlashError;
-                }
-                if (tail_blank) length = 0;
-            }
-            if (length == 0) {
+            if (content.length == 0) {
                 ++status_.counters.damaged_slots_seen;
                 continue;
             }
             ++status_.counters.valid_records_seen;
-            if (status_.have_record && sequence <= best) continue;
-            best = sequence;
+            if (status_.have_record && content.sequence <= best) continue;
+            best = content.sequence;
             newest_sector_ = s;
             status_.have_record = true;
-            std::copy_n(slot_bytes.begin() + (kJournalRecordOverheadBytes - 2), length, out.begin());
-            size = length;
+            std::copy_n(record_.begin() + (kJournalRecordOverheadBytes - 2), content.length, out.begin());
+            size = content.length;
         }
     }
     status_.sequence = best;

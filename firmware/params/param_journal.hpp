@@ -94,6 +94,14 @@ class ParamJournal {
     };
 
     [[nodiscard]] std::uint32_t slot_offset(std::uint8_t sector_index, std::uint32_t slot) const;
+    // What a slot holds: nothing (blank), a finished record that checks (length > 0),
+    // or damage (length 0). The slot's bytes are left in record_.
+    struct SlotContent {
+        bool blank = false;
+        std::size_t length = 0;
+        std::uint32_t sequence = 0;
+    };
+    [[nodiscard]] hal::FlashStatus examine_slot(std::uint8_t sector_index, std::uint32_t slot, SlotContent& content);
     // The payload length of a valid record, 0 if the slot holds none.
     [[nodiscard]] std::size_t record_valid(std::span<const std::uint8_t> slot, std::uint32_t& sequence) const;
     void build_record(std::span<const std::uint8_t> payload, std::uint32_t sequence);

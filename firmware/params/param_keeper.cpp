@@ -1,7 +1,5 @@
 #include "params/param_keeper.hpp"
 
-#include <array>
-
 namespace rd::fw {
 
 const char* to_string(ParamBoot boot) {
@@ -25,9 +23,9 @@ bool ParamKeeper::configure(const ParamKeeperConfig& config) {
 }
 
 ParamBoot ParamKeeper::load(RobotConfig& config) {
-    std::array<std::uint8_t, kMaxParamBlockBytes> block{};
     std::size_t size = 0;
-    const JournalLoad loaded = journal_.load(block, size);
+    encoded_ = false;  // block_ is the load buffer too
+    const JournalLoad loaded = journal_.load(block_, size);
     status_.store_pending = false;
     status_.store_failed = false;
     usable_ = loaded == JournalLoad::Ok || loaded == JournalLoad::Empty;
@@ -36,7 +34,7 @@ ParamBoot ParamKeeper::load(RobotConfig& config) {
     } else if (loaded != JournalLoad::Ok) {
         status_.boot = ParamBoot::FlashError;
     } else {
-        status_.block = decode_param_block(std::span<const std::uint8_t>(block).first(size), config);
+        status_.block = decode_param_block(std::span<const std::uint8_t>(block_).first(size), config);
         status_.boot = status_.block == ParamLoad::Ok ? ParamBoot::Loaded : ParamBoot::Corrupt;
     }
     return status_.boot;
