@@ -26,7 +26,6 @@ ParamBoot ParamKeeper::load(RobotConfig& config) {
     std::size_t size = 0;
     encoded_ = false;  // block_ is the load buffer too
     const JournalLoad loaded = journal_.load(block_, size);
-    status_.store_pending = false;
     status_.store_failed = false;
     usable_ = loaded == JournalLoad::Ok || loaded == JournalLoad::Empty;
     if (loaded == JournalLoad::Empty) {
@@ -59,8 +58,7 @@ void ParamKeeper::step(hal::Micros now_us, const RobotConfig& config, std::uint3
         }
         status_.store_failed = !ok;
     }
-    status_.store_pending = generation != status_.stored_generation;
-    if (!status_.store_pending) {
+    if (generation == status_.stored_generation) {
         status_.store_failed = false;
         return;
     }

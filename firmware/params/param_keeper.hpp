@@ -35,7 +35,6 @@ struct ParamKeeperConfig {
 struct ParamKeeperStatus {
     ParamBoot boot = ParamBoot::Defaults;
     ParamLoad block = ParamLoad::Empty;  // what the stored block decoded to
-    bool store_pending = false;          // a change not yet stored
     bool store_failed = false;           // the last attempt for the current change failed
     std::uint32_t stored_generation = 0;
 };
