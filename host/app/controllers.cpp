@@ -12,10 +12,10 @@ namespace {
 // The engine with the play book it plays from (which must outlive it).
 class EngineController final : public soccer::Controller {
    public:
-    EngineController(soccer::Playbook book, std::size_t max_robots) : book_(std::move(book)), engine_(book_, {}) {
-        engine_.set_max_robots(max_robots);
-    }
+    EngineController(soccer::Playbook book, const soccer::SoccerConfig& config)
+        : book_(std::move(book)), engine_(book_, config) {}
     [[nodiscard]] soccer::Decision tick(const world::Snapshot& snapshot) override { return engine_.tick(snapshot); }
+    [[nodiscard]] soccer::Engine& engine() { return engine_; }
 
    private:
     soccer::Playbook book_;
@@ -23,6 +23,23 @@ class EngineController final : public soccer::Controller {
 };
 
 }  // namespace
+
+soccer::SoccerConfig soccer_config(const config::HostConfig& host) {
+    soccer::SoccerConfig c;
+    c.selection = host.soccer_tuning.selection;
+    c.assignment = host.soccer_tuning.roles;
+    c.skills = host.soccer_tuning.skills;
+    c.rules = host.soccer_tuning.rules;
+    c.possession = host.soccer_tuning.possession;
+    c.robot.limits = {host.robot.v_max_mps, host.robot.accel_mps2, host.robot.decel_mps2};
+    c.robot.angular = {host.robot.omega_max_radps, host.robot.alpha_radps2};
+    c.robot.max_kick_speed_mps = host.robot.kick_max_mps;
+    c.robot.max_chip_speed_mps = host.robot.chip_max_mps;
+    c.robot.max_dribbler_radps = host.robot.dribbler_max_radps;
+    if (host.loop.tick_period_s > 0.0) c.robot.period_s = host.loop.tick_period_s;
+    c.max_robots = static_cast<std::size_t>(host.soccer.max_robots);
+    return c;
+}
 
 std::unique_ptr<soccer::Controller> make_controller(std::string_view name, const config::HostConfig& host,
                                                     std::string& error) {
@@ -38,7 +55,14 @@ std::unique_ptr<soccer::Controller> make_controller(std::string_view name, const
         // A play file with a mistake is not played quietly without: say so and stop.
         for (const auto& e : book.errors) error += (error.empty() ? "" : "\n") + e.to_string();
         if (!error.empty()) return nullptr;
-        return std::make_unique<EngineController>(std::move(book), static_cast<std::size_t>(host.soccer.max_robots));
+        auto controller = std::make_unique<EngineController>(std::move(book), soccer_config(host));
+        if (!host.soccer.play.empty()) {
+            if (auto locked = controller->engine().force_play(host.soccer.play); !locked) {
+                error = locked.message();
+                return nullptr;
+            }
+        }
+        return controller;
     }
     error = "no controller named '" + std::string(name) + "' (engine, chase)";
     return nullptr;

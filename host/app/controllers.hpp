@@ -8,10 +8,16 @@
 
 #include "rd/config/host_config.hpp"
 #include "rd/soccer/decision.hpp"
+#include "rd/soccer/engine.hpp"
 
 namespace rd::app {
 
-// Null, with `error` set (every error of the play book, one a line), when it cannot be made.
+// The soccer module's configuration from the host's: [soccer.*] tuning, [robot] abilities,
+// [loop] tick period, [soccer] max_robots.
+[[nodiscard]] soccer::SoccerConfig soccer_config(const config::HostConfig& host);
+
+// Null, with `error` set when it cannot be made: every error of the play book, one a
+// line, or a [soccer] play the book does not have.
 [[nodiscard]] std::unique_ptr<soccer::Controller> make_controller(std::string_view name, const config::HostConfig& host,
                                                                   std::string& error);
 

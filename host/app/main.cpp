@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
                         "With --soccer: engine (the soccer module, default) or chase (a scripted stand-in, not soccer)")
             ->check(CLI::IsMember({"engine", "chase"}));
         cmd->add_option("--playbook", soccer.playbook, "The play book's folder (overrides [soccer] playbook)");
+        cmd->add_option("--play", soccer.play,
+                        "With --soccer: lock this play by name instead of choosing by requirement (overrides "
+                        "[soccer] play)");
     };
 
     rd::app::ReplayOptions replay;

@@ -104,6 +104,7 @@ int print_batches(const loop::LogSourceStats& s, const loop::LoopStats& st, std:
 
 void apply(const SoccerOptions& soccer, config::HostConfig& host) {
     if (soccer.playbook) host.soccer.playbook = *soccer.playbook;
+    if (soccer.play) host.soccer.play = *soccer.play;
 }
 
 void apply(const TeamOptions& team, config::HostConfig& host) {

@@ -20,6 +20,7 @@ struct SoccerOptions {
     bool enabled = false;                 // --soccer: run the controller, send commands
     std::string controller = "engine";    // see controllers.hpp
     std::optional<std::string> playbook;  // overrides [soccer] playbook
+    std::optional<std::string> play;      // overrides [soccer] play
 };
 
 struct ReplayOptions {

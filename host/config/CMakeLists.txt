@@ -1,7 +1,7 @@
 # The host configuration file: schema tables, TOML loader (toml++), formatter.
-add_library(rd_config STATIC src/apply.cpp src/host_schema.cpp src/load.cpp src/toml_items.cpp)
+add_library(rd_config STATIC src/apply.cpp src/host_schema.cpp src/load.cpp src/soccer_schema.cpp src/toml_items.cpp)
 target_include_directories(rd_config PUBLIC include)
-target_link_libraries(rd_config PUBLIC rd_tracker rd_vision PRIVATE fmt::fmt)
+target_link_libraries(rd_config PUBLIC rd_tracker rd_vision rd_soccer PRIVATE fmt::fmt)
 rd_target_defaults(rd_config)
 if(RD_FUZZ)
     # For the fuzzer: toml++'s parser compiled in (its header-only mode) and, like ours,

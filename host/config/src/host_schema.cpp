@@ -6,6 +6,7 @@
 #include <arpa/inet.h>
 
 #include "rd/config/load.hpp"
+#include "soccer_schema.hpp"
 
 namespace rd::config {
 
@@ -68,12 +69,13 @@ std::size_t members(RobotLimits& c) {
     return 8;
 }
 std::size_t members(SoccerSettings& c) {
-    [[maybe_unused]] auto& [playbook, max_robots] = c;
-    return 2;
+    [[maybe_unused]] auto& [playbook, max_robots, play] = c;
+    return 3;
 }
-// Every member of HostConfig is one of the sections below (TrackerConfig: three).
+// Every member of HostConfig is one of the sections below (TrackerConfig: three;
+// SoccerTuning: soccer_schema.cpp's).
 [[maybe_unused]] void every_member_is_a_section(HostConfig& c) {
-    [[maybe_unused]] auto& [team, network, radio, loop, tracker, robot, soccer] = c;
+    [[maybe_unused]] auto& [team, network, radio, loop, tracker, robot, soccer, soccer_tuning] = c;
     [[maybe_unused]] auto& [ball, robots, latency] = c.tracker;
 }
 
@@ -239,7 +241,8 @@ Section<HostConfig> robot_section() {
             B::real<&RobotLimits::decel_mps2>("decel_mps2", "m/s^2", {0.0, 20.0, true}, "braking"),
             B::real<&RobotLimits::omega_max_radps>("omega_max_radps", "rad/s", {0.0, 20.0, true}, "top turning rate"),
             B::real<&RobotLimits::alpha_radps2>("alpha_radps2", "rad/s^2", {0.0, 200.0, true}, "angular acceleration"),
-            B::real<&RobotLimits::kick_max_mps>("kick_max_mps", "m/s", {0.0, 12.7}, "fastest straight kick"),
+            B::real<&RobotLimits::kick_max_mps>("kick_max_mps", "m/s", {0.0, 12.7},
+                                                "fastest straight kick asked for (the rules: 6.5 m/s)"),
             B::real<&RobotLimits::chip_max_mps>("chip_max_mps", "m/s", {0.0, 12.7}, "fastest chip kick"),
             B::real<&RobotLimits::dribbler_max_radps>("dribbler_max_radps", "rad/s", {0.0, 775.0},
                                                       "fastest dribbler roller"),
@@ -261,12 +264,18 @@ Section<HostConfig> soccer_section() {
                                                    "the play files' folder, from the working directory"),
                 B::integer<&SoccerSettings::max_robots>("max_robots", "robots", {1, 8},
                                                         "robots we play with, goalkeeper included (a frame holds 8)"),
+                B::text<&SoccerSettings::play>("play", nullptr,
+                                               "a play locked by name (the play book's or \"fallback\"); \"\": "
+                                               "chosen by requirement"),
             }};
 }
 
 std::vector<Section<HostConfig>> make_sections() {
-    return {team_section(),          network_section(), radio_section(), loop_section(),  ball_section(),
-            robot_tracker_section(), latency_section(), robot_section(), soccer_section()};
+    std::vector<Section<HostConfig>> sections{team_section(),    network_section(), radio_section(),
+                                              loop_section(),    ball_section(),    robot_tracker_section(),
+                                              latency_section(), robot_section(),   soccer_section()};
+    for (auto& s : soccer_tuning_sections()) sections.push_back(std::move(s));
+    return sections;
 }
 
 }  // namespace

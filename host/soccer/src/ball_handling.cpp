@@ -51,9 +51,9 @@ Eigen::Vector2d kick_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& ai
     return ball - dir.normalized() * kContact_m;
 }
 
-double pass_speed(const SkillConfig& config, double distance_m, double arrive_speed_mps) {
-    const double v = std::sqrt(arrive_speed_mps * arrive_speed_mps + 2.0 * config.ball_decel_mps2 * distance_m);
-    return std::min(v, config.max_kick_speed_mps);
+double pass_speed(const SkillContext& c, double distance_m, double arrive_speed_mps) {
+    const double v = std::sqrt(arrive_speed_mps * arrive_speed_mps + 2.0 * c.config.ball_decel_mps2 * distance_m);
+    return std::min(v, c.robot.max_kick_speed_mps);
 }
 
 Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vector2d& aim,
@@ -70,7 +70,7 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
     if (s.ball_seen && ball_speed > c.config.intercept_min_ball_speed_mps && !mine) {
         motion::InterceptRequest r;
         r.robot = {me.pos_m, me.vel_mps};
-        r.limits = c.config.limits;
+        r.limits = c.robot.limits;
         r.ball_pos = ball;
         r.ball_vel = s.ball_vel_mps;
         r.ball_decel_mps2 = c.config.ball_decel_mps2;
@@ -78,7 +78,7 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
         r.offset_m = c.config.offset_m;
         r.shrink_offset = c.config.shrink_offset;
         r.field = shape_of(s.field);
-        r.period_s = c.config.period_s;
+        r.period_s = c.robot.period_s;
         r.method = c.config.intercept_method;
         const motion::InterceptResult meet = motion::intercept(r);
         if (meet.ok) {
@@ -110,7 +110,7 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
         // In the cone behind the ball: line up on the kick spot.
         // Armed already: from behind, the ball reaches the sensor only the right way round.
         in.target_m = kick_spot(ball, aim);
-        in.speed_limit_mps = std::max(c.config.approach_speed_mps, 0.5 * c.config.limits.v_max_mps);
+        in.speed_limit_mps = std::max(c.config.approach_speed_mps, 0.5 * c.robot.limits.v_max_mps);
         in.kick = kick;
     } else {
         // Around the ball to the staging point, without touching it.

@@ -21,7 +21,7 @@ namespace rd::soccer {
 
 // The ball speed at the kick so it still has `arrive_speed` after `distance` (rolling at
 // the configured deceleration), capped at the configured maximum.
-[[nodiscard]] double pass_speed(const SkillConfig& config, double distance_m, double arrive_speed_mps);
+[[nodiscard]] double pass_speed(const SkillContext& c, double distance_m, double arrive_speed_mps);
 
 inline constexpr double kFront_m = 0.08;  // robot centre to its flat front (dribbler, IR pairs)
 

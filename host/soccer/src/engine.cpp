@@ -118,7 +118,7 @@ Decision Engine::tick(const world::Snapshot& snapshot) {
     const std::vector<Eigen::Vector2d> spots =
         needs_spots(play.roles) || (has_spares && needs_spots(fallback_play().roles)) ? rank_open_spots(s, kOpenSpots)
                                                                                       : std::vector<Eigen::Vector2d>{};
-    SkillContext context{s, config_.skills, {}, threats, spots};
+    SkillContext context{s, config_.skills, config_.robot, {}, threats, spots};
     std::vector<Eigen::Vector2d> wanted;
     wanted.reserve(play.roles.size());
     for (const Role& role : play.roles) wanted.push_back(wanted_position(role.skill, role.params, context));
@@ -174,7 +174,7 @@ Decision Engine::tick(const world::Snapshot& snapshot) {
         debug.role = j.role;
         debug.skill = std::string(skill_spec(j.skill).name);
         d.commands.push_back(
-            motion_.command(s, me, intent, rules, config_.skills, config_.rules, config_.charge, debug));
+            motion_.command(s, me, intent, rules, config_.robot, config_.rules, config_.charge, debug));
         d.debug.robots.push_back(std::move(debug));
         if (intent.mark) d.debug.marks.push_back(*intent.mark);
         if (intent.intercept) d.debug.intercepts.push_back(*intent.intercept);

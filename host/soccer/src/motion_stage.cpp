@@ -71,10 +71,17 @@ Eigen::Vector2d shield(const Eigen::Vector2d& v, const Eigen::Vector2d& p, const
     return out;
 }
 
+// A skill asks for the kick it wants; the robot gives no more than it can.
+codec::KickRequest within_abilities(codec::KickRequest kick, const RobotAbilities& robot) {
+    const double cap = kick.kind == codec::KickKind::Chip ? robot.max_chip_speed_mps : robot.max_kick_speed_mps;
+    kick.speed_mps = std::min(kick.speed_mps, static_cast<float>(cap));
+    return kick;
+}
+
 }  // namespace
 
 codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot& me, const Intent& intent,
-                                         const RobotRules& rules, const SkillConfig& config,
+                                         const RobotRules& rules, const RobotAbilities& robot,
                                          const RulesConfig& rules_config, bool charge, RobotDebug& debug) {
     debug.target_m = intent.target_m;
     debug.target_heading_rad = intent.heading_rad;
@@ -115,7 +122,7 @@ codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot&
         const double gap = (o.pos - me.pos_m).norm() - kRobotRadius_m - kPlannerClearance_m - kEscapeSlack_m;
         if (gap < o.radius_m) o.radius_m = std::max(0.0, gap);
     }
-    motion::Limits limits = config.limits;
+    motion::Limits limits = robot.limits;
     limits.v_max_mps = std::min({limits.v_max_mps, rules.speed_limit_mps, intent.speed_limit_mps});
 
     Eigen::Vector2d velocity{0.0, 0.0};
@@ -144,7 +151,7 @@ codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot&
         r.field_margin_m = -rules_config.field_margin_m;
         r.clearance_m = kPlannerClearance_m;
         r.robot_radius_m = kRobotRadius_m;
-        r.period_s = config.period_s;
+        r.period_s = robot.period_s;
         const motion::Route route = planners_[me.id].plan(r);
         velocity = route.command_vel;
         debug.route_m = route.path;
@@ -153,14 +160,14 @@ codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot&
     velocity = shield(velocity, me.pos_m, s.field, rules,
                       s.ball_seen ? std::optional<Eigen::Vector2d>(s.ball_m) : std::nullopt, limits.decel_mps2);
     const motion::HeadingPlan turn =
-        motion::plan_heading(me.theta_rad, me.omega_radps, intent.heading_rad, config.angular, config.period_s);
+        motion::plan_heading(me.theta_rad, me.omega_radps, intent.heading_rad, robot.angular, robot.period_s);
     motion::Actuators actuators;
     actuators.charge_enable = charge;
     if (rules.may_touch_ball) {
-        actuators.dribbler_radps = intent.dribbler_radps;
-        actuators.kick = intent.kick;
+        actuators.dribbler_radps = std::min(intent.dribbler_radps, static_cast<float>(robot.max_dribbler_radps));
+        actuators.kick = within_abilities(intent.kick, robot);
     }
-    return motion::to_robot_command(me.id, velocity, me.theta_rad, turn.omega_cmd_radps, config.period_s, actuators);
+    return motion::to_robot_command(me.id, velocity, me.theta_rad, turn.omega_cmd_radps, robot.period_s, actuators);
 }
 
 void MotionStage::forget_others(const std::vector<std::uint8_t>& commanded) {

@@ -64,12 +64,12 @@ std::pair<Eigen::Vector2d, codec::KickRequest> choose_kick(const SkillContext& c
     const auto [a, b] = their_posts(s.field);
     const auto opening = widest_opening(s.ball_m, a, b, blockers(s, me));
     if (may_score && opening && opening->angle_rad >= min_opening_rad) {
-        return {opening->centre(), straight_kick(std::min(shoot_speed, c.config.max_kick_speed_mps))};
+        return {opening->centre(), straight_kick(std::min(shoot_speed, c.robot.max_kick_speed_mps))};
     }
     if (may_pass || !may_score) {
         if (const auto target = best_pass_target(c, me)) {
             const double d = (*target - s.ball_m).norm();
-            return {*target, straight_kick(pass_speed(c.config, d, pass_arrive_speed))};
+            return {*target, straight_kick(pass_speed(c, d, pass_arrive_speed))};
         }
     }
     if (may_chip && may_score) return {s.field.their_goal(), chip_kick(kChipSpeed_mps)};
@@ -113,7 +113,7 @@ Intent receiver(const SkillContext& c, const world::Robot& me, const SkillParams
     const Situation& s = c.situation;
     if (ball_coming_to(s, me.pos_m)) {
         // One touch: meet the pass and shoot.
-        const auto [aim, kick] = choose_kick(c, me.id, c.config.max_kick_speed_mps, 2.0, 0.0, false, false, true);
+        const auto [aim, kick] = choose_kick(c, me.id, c.robot.max_kick_speed_mps, 2.0, 0.0, false, false, true);
         return play_ball(c, me, aim, kick);
     }
     Intent in;
@@ -126,7 +126,7 @@ Intent receiver(const SkillContext& c, const world::Robot& me, const SkillParams
 Intent support(const SkillContext& c, const world::Robot& me, const SkillParams& p) {
     const Situation& s = c.situation;
     if (ball_coming_to(s, me.pos_m) && s.world().referee.game.phase == referee::Phase::Running) {
-        const auto [aim, kick] = choose_kick(c, me.id, c.config.max_kick_speed_mps, 2.0, 0.0, false, false, true);
+        const auto [aim, kick] = choose_kick(c, me.id, c.robot.max_kick_speed_mps, 2.0, 0.0, false, false, true);
         return play_ball(c, me, aim, kick);
     }
     Intent in;

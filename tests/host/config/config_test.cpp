@@ -104,6 +104,20 @@ TEST(ConfigFile, KeysLeftOutKeepTheirDefaults) {
     LONGS_EQUAL(3, loaded.keys_set.size());
 }
 
+TEST(ConfigFile, TheSoccerModulesSectionsSitBesideItsOwnKeys) {
+    const auto loaded = config::load_host_config(
+        "[soccer]\nplay = \"defend\"\n[soccer.skills]\nmark_method = \"paper\"\nd1_m = 0.1\n"
+        "[soccer.rules]\nstop_speed_mps = 1.0\n[soccer.selection]\nswitch_frames = 3\n",
+        "soccer.toml");
+    STRCMP_EQUAL("", joined(loaded.errors).c_str());
+    STRCMP_EQUAL("defend", loaded.config.soccer.play.c_str());
+    CHECK(loaded.config.soccer_tuning.skills.mark_method == motion::Method::Paper);
+    DOUBLES_EQUAL(0.1, loaded.config.soccer_tuning.skills.d1_m, 0.0);
+    DOUBLES_EQUAL(1.0, loaded.config.soccer_tuning.rules.stop_speed_mps, 0.0);
+    LONGS_EQUAL(3, loaded.config.soccer_tuning.selection.switch_frames);
+    LONGS_EQUAL(5, loaded.keys_set.size());
+}
+
 TEST_GROUP(ConfigErrors){};
 
 TEST(ConfigErrors, EveryErrorAtOnceWithItsPositionAndWhatWasExpected) {
@@ -149,6 +163,17 @@ TEST(ConfigErrors, EveryErrorAtOnceWithItsPositionAndWhatWasExpected) {
         joined(loaded.errors).c_str());
     CHECK_FALSE(loaded.ok());
     // What was wrong kept its default; nothing half-set.
+    CHECK(config::same_values(loaded.config, HostConfig{}));
+}
+
+TEST(ConfigErrors, ASoccerValueOutsideTheRulesIsRefusedWithItsPlace) {
+    const auto loaded = config::load_host_config(
+        "[soccer.rules]\nstop_speed_mps = 1.6\n[soccer.skills]\nmark_method = \"papr\"\n", "rules.toml");
+    STRCMP_EQUAL(
+        "rules.toml:2:18: soccer.rules.stop_speed_mps: expected a number greater than 0 and at most 1.5 (m/s), got "
+        "1.6 (a float)\n"
+        "rules.toml:4:15: soccer.skills.mark_method: expected one of \"best\", \"paper\", got \"papr\" (a string)\n",
+        joined(loaded.errors).c_str());
     CHECK(config::same_values(loaded.config, HostConfig{}));
 }
 

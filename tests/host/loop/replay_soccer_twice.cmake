@@ -44,3 +44,21 @@ execute_process(COMMAND ${RD} replay ${log} --soccer --playbook ${WORK}/no-such-
 if(NOT rc EQUAL 2 OR NOT err MATCHES "cannot read the play book folder")
     message(FATAL_ERROR "--soccer without a play book: exit ${rc}, stderr: ${err}")
 endif()
+# A play locked by name plays it (other commands); a name the book lacks is refused.
+execute_process(COMMAND ${RD} replay ${log} --soccer --playbook ${PLAYBOOK} --play defend OUTPUT_VARIABLE locked
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT locked MATCHES "command digest ([0-9a-f]+)" OR CMAKE_MATCH_1 STREQUAL digest_engine)
+    message(FATAL_ERROR "--play defend: exit ${rc}, the same commands as chosen by requirement:\n${locked}")
+endif()
+execute_process(COMMAND ${RD} replay ${log} --soccer --playbook ${PLAYBOOK} --play no_such_play RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "no play named 'no_such_play' in the play book \\(plays: attack, defend")
+    message(FATAL_ERROR "--play no_such_play: exit ${rc}, stderr: ${err}")
+endif()
+# The configuration file reaches the engine: slower robots, other commands.
+file(WRITE ${WORK}/slow-robots.toml "[robot]\nv_max_mps = 1.0\n[soccer.skills]\ndribbler_radps = 100.0\n")
+execute_process(COMMAND ${RD} --config ${WORK}/slow-robots.toml replay ${log} --soccer --playbook ${PLAYBOOK}
+                OUTPUT_VARIABLE slow RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT slow MATCHES "command digest ([0-9a-f]+)" OR CMAKE_MATCH_1 STREQUAL digest_engine)
+    message(FATAL_ERROR "[robot] v_max_mps = 1.0: exit ${rc}, the same commands as the defaults:\n${slow}\n${err}")
+endif()

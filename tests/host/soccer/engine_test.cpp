@@ -279,3 +279,31 @@ TEST(Engine, OurPenaltyIsShotAtTheirGoal) {
     }
     CHECK_TEXT(toward_goal, "no shot on goal within 4 s of the penalty start");
 }
+
+TEST(Engine, CommandsKeepWithinTheRobotsAbilities) {
+    Scene scene;
+    scene.keeper(0).ours(0, -4.2, 0.0).ours(1, -1.0, 1.0, 0.3).ours(2, -2.0, -1.0).ball(0.5, -0.5);
+    KinematicWorld w(scene);
+    SoccerConfig config;
+    config.robot.max_kick_speed_mps = 2.5;
+    config.robot.max_chip_speed_mps = 1.5;
+    config.robot.max_dribbler_radps = 120.0;
+    config.robot.limits.v_max_mps = 1.2;
+    Engine engine(shipped_book(), config);
+    int kicks = 0;
+    float fastest_mps = 0.0f;
+    for (int frame = 0; frame < 60 * 12; ++frame) {
+        const Decision d = engine.tick(w.snapshot());
+        for (const auto& c : d.commands) {
+            if (c.kick.kind == rd::codec::KickKind::Straight) CHECK(c.kick.speed_mps <= 2.5f);
+            if (c.kick.kind == rd::codec::KickKind::Chip) CHECK(c.kick.speed_mps <= 1.5f);
+            if (c.kick.kind != rd::codec::KickKind::None) ++kicks;
+            CHECK(c.dribbler_radps <= 120.0f);
+            fastest_mps = std::max(fastest_mps, std::hypot(c.vx_mps, c.vy_mps));
+        }
+        w.step(d.commands);
+    }
+    CHECK_TEXT(kicks > 0, "the attack never asked for a kick");
+    CHECK(fastest_mps <= 1.2f + 1e-4f);
+    CHECK(fastest_mps > 0.9f);
+}

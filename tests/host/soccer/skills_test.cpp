@@ -14,6 +14,7 @@ using rd::soccer::test::Scene;
 namespace {
 
 const SkillConfig kConfig{};
+const RobotAbilities kRobot{};
 
 struct Frame {
     Situation situation;
@@ -24,7 +25,7 @@ struct Frame {
         threats = rank_threats(situation);
         spots = rank_open_spots(situation, 8);
     }
-    SkillContext context() const { return {situation, kConfig, team, threats, spots}; }
+    SkillContext context() const { return {situation, kConfig, kRobot, team, threats, spots}; }
     Intent run(SkillId skill, const SkillParams& p, std::uint8_t me_id) const {
         const rd::world::Robot* me = situation.ours(me_id);
         CHECK(me != nullptr);

@@ -5,6 +5,11 @@
 #include <cstdint>
 #include <string>
 
+#include "rd/soccer/roles.hpp"
+#include "rd/soccer/rules.hpp"
+#include "rd/soccer/selection.hpp"
+#include "rd/soccer/situation.hpp"
+#include "rd/soccer/skill.hpp"
 #include "rd/tracker/config.hpp"
 #include "rd/vision/types.hpp"
 
@@ -38,16 +43,25 @@ struct RobotLimits {
     double decel_mps2 = 3.0;
     double omega_max_radps = 6.0;
     double alpha_radps2 = 20.0;
-    double kick_max_mps = 6.5;  // the rules' limit (the kicker reaches 11.2 m/s)
+    double kick_max_mps = 6.0;  // under the rules' 6.5 m/s by the kicker's spread (it reaches 11.2 m/s)
     double chip_max_mps = 5.0;  // about 2 m far and 1 m high, the chip kicker's best
     double dribbler_max_radps = 400.0;
 };
 
-// The soccer module (host/soccer). Its own parameters (selection, roles, skills, rules)
-// get their sections here as the module grows them.
+// The soccer module (host/soccer): where its play book is and how many robots play.
 struct SoccerSettings {
     std::string playbook = "host/playbook";  // the play files' folder, from the working directory
     int max_robots = 8;                      // we play with (the paper's View setting); a command frame holds 8
+    std::string play;                        // a play locked by name; "": chosen by requirement
+};
+
+// The soccer module's own parameters, a section each ([soccer.selection], ...).
+struct SoccerTuning {
+    soccer::SelectionConfig selection;
+    soccer::AssignmentConfig roles;
+    soccer::SkillConfig skills;
+    soccer::RulesConfig rules;
+    soccer::PossessionConfig possession;
 };
 
 struct HostConfig {
@@ -58,6 +72,7 @@ struct HostConfig {
     tracker::TrackerConfig tracker;
     RobotLimits robot;
     SoccerSettings soccer;
+    SoccerTuning soccer_tuning;
 };
 
 }  // namespace rd::config

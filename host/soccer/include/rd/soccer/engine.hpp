@@ -22,6 +22,7 @@ struct SoccerConfig {
     SelectionConfig selection;
     AssignmentConfig assignment;
     SkillConfig skills;
+    RobotAbilities robot;
     RulesConfig rules;
     PossessionConfig possession;
     std::size_t max_robots = 11;  // how many robots we play with (the paper's View setting), goalkeeper included

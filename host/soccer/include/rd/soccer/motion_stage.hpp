@@ -18,7 +18,7 @@ namespace rd::soccer {
 class MotionStage {
    public:
     [[nodiscard]] codec::RobotCommand command(const Situation& s, const world::Robot& me, const Intent& intent,
-                                              const RobotRules& rules, const SkillConfig& config,
+                                              const RobotRules& rules, const RobotAbilities& robot,
                                               const RulesConfig& rules_config, bool charge, RobotDebug& debug);
     // Robots no longer ours to command forget their planner.
     void forget_others(const std::vector<std::uint8_t>& commanded);

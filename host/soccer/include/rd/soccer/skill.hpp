@@ -19,23 +19,30 @@
 
 namespace rd::soccer {
 
-// The skills' constants (the host configuration file's [skills] section).
+// What our robots can do (the host configuration file's [robot] section) and how often
+// they are commanded.
+struct RobotAbilities {
+    motion::Limits limits{};
+    motion::AngularLimits angular{};
+    double max_kick_speed_mps = 6.0;  // the rules allow 6.5 m/s
+    double max_chip_speed_mps = 5.0;
+    double max_dribbler_radps = 400.0;
+    double period_s = 1.0 / 60.0;
+};
+
+// The skills' constants (the host configuration file's [soccer.skills] section).
 struct SkillConfig {
     double t1_m = 0.30;  // ShootCut / PassCut: advance when the defender is this close to T (paper 4.1 (c))
     double d1_m = 0.20;  // ... by this much toward the threat (eq. (2))
     motion::Method mark_method = motion::Method::Best;
     motion::Method intercept_method = motion::Method::Best;
-    double offset_m = 0.09;           // L: the robot meets the ball this far behind it (paper 5)
-    bool shrink_offset = true;        // ... less as the robot gets close (paper 5)
-    double ball_decel_mps2 = 0.4;     // D_B
-    double max_kick_speed_mps = 6.0;  // the rules allow 6.5 m/s
+    double offset_m = 0.09;        // L: the robot meets the ball this far behind it (paper 5)
+    bool shrink_offset = true;     // ... less as the robot gets close (paper 5)
+    double ball_decel_mps2 = 0.4;  // D_B
     double dribbler_radps = 300.0;
     double goalkeeper_clear_speed_mps = 3.0;
     double intercept_min_ball_speed_mps = 0.4;  // slower balls are approached, not intercepted
     double approach_speed_mps = 1.0;            // the last centimetres to the ball
-    motion::Limits limits{};
-    motion::AngularLimits angular{};
-    double period_s = 1.0 / 60.0;
 };
 
 struct TeamMate {
@@ -47,6 +54,7 @@ struct TeamMate {
 struct SkillContext {
     const Situation& situation;
     const SkillConfig& config;
+    const RobotAbilities& robot;
     std::span<const TeamMate> team;  // every robot of ours with its skill this frame
     // Their robots most dangerous first (nearest to our goal), the one at the ball and
     // their goalkeeper left out: whom ShootCut / PassCut mark.
