@@ -26,11 +26,23 @@ endif()
 if(NOT out1 MATCHES "ours=11 theirs=11 game=running\n[^\n]*\nrecords")
     message(FATAL_ERROR "last snapshot does not show 2 x 11 robots in normal play:\n${out1}")
 endif()
-file(WRITE "${WORK}/damaged.log" "SSL_LOG_FILE\\0\\0\\0\\1garbage")
-execute_process(COMMAND ${RD} replay ${WORK}/damaged.log RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT err MATCHES "rd replay")
-    message(FATAL_ERROR "damaged log: exit ${rc}, stderr: ${err}")
-endif()
+# Damaged logs, written byte for byte (CMake strings hold no NUL: printf writes them).
+# damaged_log(name exit stderr-regex bytes): the bytes in printf's octal escapes.
+function(damaged_log name expect_rc err_regex bytes)
+    execute_process(COMMAND printf "${bytes}" OUTPUT_FILE ${WORK}/${name}.log RESULT_VARIABLE rc)
+    file(SIZE ${WORK}/${name}.log size)
+    execute_process(COMMAND ${RD} replay ${WORK}/${name}.log RESULT_VARIABLE rc ERROR_VARIABLE err)
+    if(NOT rc EQUAL ${expect_rc} OR NOT err MATCHES "${err_regex}")
+        message(FATAL_ERROR "${name} (${size} bytes): exit ${rc}, want ${expect_rc}; stderr: ${err}")
+    endif()
+endfunction()
+set(header "SSL_LOG_FILE\\000\\000\\000\\001")
+set(record_head "\\000\\000\\000\\000\\000\\000\\000\\001\\000\\000\\000\\002")
+damaged_log(version-99 1 "log version 99, want 1" "SSL_LOG_FILE\\000\\000\\000\\143garbage")
+damaged_log(header-cut 0 "log cut at byte 23: 7 of the 16 header bytes of the record at byte 16" "${header}garbage")
+damaged_log(size-huge 1 "record size 2147483647 \\(type 2\\) at byte 16" "${header}${record_head}\\177\\377\\377\\377xx")
+damaged_log(body-cut 0 "log cut at byte 34: 2 of the 5 payload bytes of the record at byte 16"
+            "${header}${record_head}\\000\\000\\000\\005xx")
 
 # An indexed plain log: --seek finds its place by the index; --from/--to replay a window.
 set(plain "${WORK}/match.log")
