@@ -11,12 +11,20 @@ include(RdTargets)
 
 set(RD_TEST_PREFIX "" CACHE STRING "Prefix of this build's CTest names")
 option(RD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RD_SANITIZE_THREAD "Build with ThreadSanitizer (host suites only)" OFF)
 option(RD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(RD_BENCH "Build the Google Benchmark programs" ON)
 
 if(RD_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(RD_SANITIZE_THREAD)
+    if(RD_SANITIZE)
+        message(FATAL_ERROR "RD_SANITIZE_THREAD and RD_SANITIZE exclude each other")
+    endif()
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
 endif()
 
 enable_testing()
@@ -31,7 +39,7 @@ endif()
 add_subdirectory(tests)
 
 # Formatting is checked, not hoped for (STYLE.md): one test in the native build.
-if(NOT CMAKE_CROSSCOMPILING AND NOT RD_SANITIZE)
+if(NOT CMAKE_CROSSCOMPILING AND NOT RD_SANITIZE AND NOT RD_SANITIZE_THREAD)
     find_program(RD_CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
     rd_add_test(clang-format COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                 -DCLANG_FORMAT=${RD_CLANG_FORMAT} -P ${PROJECT_SOURCE_DIR}/toolchain/cmake/check_format.cmake)

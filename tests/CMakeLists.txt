@@ -19,6 +19,16 @@ rd_freestanding(codec_vectors)
 # On the sh2a build CMAKE_CROSSCOMPILING_EMULATOR makes this run on sh-elf-run.
 rd_add_test(codec-vectors COMMAND codec_vectors)
 
+# The golden vectors come from an independent generator: re-run it, so neither it nor the
+# committed file can drift from the other.
+if(NOT CMAKE_CROSSCOMPILING AND NOT RD_SANITIZE AND NOT RD_SANITIZE_THREAD)
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)
+    rd_add_test(codec-vectors-regenerated
+        COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DGENERATOR=${CMAKE_CURRENT_SOURCE_DIR}/data/make_codec_vectors.py
+                -DCOMMITTED=${_vectors} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/codec_vectors.regenerated.txt
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/data/check_generated.cmake)
+endif()
+
 if(CMAKE_CROSSCOMPILING)
     add_subdirectory(target)
     return()
@@ -29,9 +39,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 add_library(rd_cpputest INTERFACE)
 target_link_libraries(rd_cpputest INTERFACE PkgConfig::CPPUTEST)
-if(RD_SANITIZE)
-    # LeakSanitizer finds leaks; CppUTest's own operator new would clash with ASan's.
+if(RD_SANITIZE OR RD_SANITIZE_THREAD)
+    # LeakSanitizer finds leaks; CppUTest's own operator new would clash with the sanitizers'.
     target_compile_definitions(rd_cpputest INTERFACE CPPUTEST_MEM_LEAK_DETECTION_DISABLED)
+endif()
+if(RD_SANITIZE_THREAD)
+    # Debian's static CppUTest defines the nothrow operator new / delete that clang's static
+    # TSan runtime defines too (ASan's runtime does not clash); either pair is a plain
+    # malloc / free, which TSan intercepts underneath.
+    target_link_options(rd_cpputest INTERFACE -Wl,--allow-multiple-definition)
 endif()
 
 add_executable(shared_tests
@@ -52,7 +68,10 @@ rd_add_cpputest(shared_tests GROUPS
     ByteIo Crc16 FixedPoint CommandFrame TelemetryFrame BenchFrames FutabaModemTx FutabaModemRx FutabaModemSide GoldenVectors)
 
 add_subdirectory(host)
-add_subdirectory(firmware)
+# The firmware's modules run in one thread: ThreadSanitizer has nothing to look at there.
+if(NOT RD_SANITIZE_THREAD)
+    add_subdirectory(firmware)
+endif()
 add_subdirectory(boards)
 
 if(RD_FUZZ)

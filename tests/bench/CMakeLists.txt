@@ -28,3 +28,12 @@ rd_target_defaults(motion_bench)
 add_executable(robot_sim_bench robot_sim_bench.cpp)
 target_link_libraries(robot_sim_bench PRIVATE rd_board_sim benchmark::benchmark)
 rd_target_defaults(robot_sim_bench)
+
+# Every benchmark runs once per CTest run, briefly, so none can rot unseen. No timing is
+# asserted here (shared machines): the numbers are for reading, not for passing.
+foreach(bench codec_bench perception_bench loop_bench soccer_bench motion_bench robot_sim_bench)
+    rd_add_test(bench-smoke.${bench}
+        COMMAND ${bench} --benchmark_min_time=0.001 --benchmark_out_format=json
+                --benchmark_out=${CMAKE_CURRENT_BINARY_DIR}/${bench}.json)
+endforeach()
+rd_add_test(bench-smoke.tracker_accuracy COMMAND tracker_accuracy)

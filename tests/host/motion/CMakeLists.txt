@@ -11,7 +11,7 @@ add_executable(intercept_quality intercept_quality.cpp)
 target_link_libraries(intercept_quality PRIVATE rd_motion_testkit)
 rd_target_defaults(intercept_quality)
 # Under the sanitizers (Debug) the reference is slow: fewer scenarios there.
-if(RD_SANITIZE)
+if(RD_SANITIZE OR RD_SANITIZE_THREAD)
     rd_add_test(intercept-quality COMMAND intercept_quality --scenarios 40 --closed-loop 40 --check)
 else()
     rd_add_test(intercept-quality COMMAND intercept_quality --scenarios 200 --closed-loop 200 --check)

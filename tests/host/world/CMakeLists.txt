@@ -1,4 +1,4 @@
-add_executable(world_tests world_test.cpp snapshot_walk_test.cpp)
+add_executable(world_tests world_test.cpp snapshot_walk_test.cpp world_store_threads_test.cpp)
 target_link_libraries(world_tests PRIVATE rd_world rd_perception_test_main rd_cpputest)
 rd_target_defaults(world_tests)
-rd_add_cpputest(world_tests GROUPS TeamFrame BuildSnapshot WorldStore Digest SnapshotWalk)
+rd_add_cpputest(world_tests GROUPS TeamFrame BuildSnapshot WorldStore WorldStoreThreads Digest SnapshotWalk)
