@@ -10,6 +10,9 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/toolchain/cmake")
 include(RdTargets)
 
 set(RD_TEST_PREFIX "" CACHE STRING "Prefix of this build's CTest names")
+# The figures the README quotes are written here by the tests that measure them, by every
+# build alike, and made into one report (tests/figures).
+set(RD_FIGURES_DIR "${PROJECT_SOURCE_DIR}/build/figures" CACHE PATH "Where measuring tests write their figures")
 option(RD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RD_SANITIZE_THREAD "Build with ThreadSanitizer (host suites only)" OFF)
 option(RD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)

@@ -30,10 +30,20 @@ target_link_libraries(robot_sim_bench PRIVATE rd_board_sim benchmark::benchmark)
 rd_target_defaults(robot_sim_bench)
 
 # Every benchmark runs once per CTest run, briefly, so none can rot unseen. No timing is
-# asserted here (shared machines): the numbers are for reading, not for passing.
+# asserted here (shared machines): the numbers are for reading, not for passing. The codec's
+# and perception's medians go into the figures report (tests/figures).
+file(MAKE_DIRECTORY ${RD_FIGURES_DIR}/bench)
 foreach(bench codec_bench perception_bench loop_bench soccer_bench motion_bench robot_sim_bench)
+    set(reported "")
+    if(bench MATCHES "^(codec|perception)_bench$")
+        set(reported --benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+    endif()
     rd_add_test(bench-smoke.${bench}
-        COMMAND ${bench} --benchmark_min_time=0.001 --benchmark_out_format=json
-                --benchmark_out=${CMAKE_CURRENT_BINARY_DIR}/${bench}.json)
+        COMMAND ${bench} --benchmark_min_time=0.001 ${reported} --benchmark_out_format=json
+                --benchmark_out=${RD_FIGURES_DIR}/bench/${bench}.json)
+    set_tests_properties(${RD_TEST_PREFIX}bench-smoke.${bench} PROPERTIES FIXTURES_SETUP rd_figures)
 endforeach()
-rd_add_test(bench-smoke.tracker_accuracy COMMAND tracker_accuracy)
+rd_add_test(bench-smoke.tracker_accuracy
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tracker_accuracy> -DOUT=${RD_FIGURES_DIR}/tracker_accuracy.txt
+            -P ${PROJECT_SOURCE_DIR}/tests/figures/run_to_file.cmake)
+set_tests_properties(${RD_TEST_PREFIX}bench-smoke.tracker_accuracy PROPERTIES FIXTURES_SETUP rd_figures)

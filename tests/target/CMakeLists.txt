@@ -40,8 +40,9 @@ rd_add_test(firmware-tick-cycles
             -DTELEMETRY=$<TARGET_FILE:tick_cost_telemetry> -DPARAMS=$<TARGET_FILE:tick_cost_params> -DENCODE=$<TARGET_FILE:tick_cost_encode>
             -DSTORE=$<TARGET_FILE:tick_cost_store>
             -DPLANT=$<TARGET_FILE:tick_cost_plant> -DTICKS=${RD_TICK_COST_TICKS} -DLIMIT=10000
-            -DSTACK_LIMIT=2048
+            -DSTACK_LIMIT=2048 -DFIGURES=${RD_FIGURES_DIR}/tick_cycles.txt
             -P ${CMAKE_CURRENT_SOURCE_DIR}/measure_tick_cycles.cmake)
+set_tests_properties(${RD_TEST_PREFIX}firmware-tick-cycles PROPERTIES FIXTURES_SETUP rd_figures)
 
 # The gen5 image: flash <= 64 KiB, RAM (data + bss + stack) <= 16 KiB, no heap, no
 # exception tables.

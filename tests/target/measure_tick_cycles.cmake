@@ -8,7 +8,7 @@
 # Each program also reports its stack high-water mark below main (start-up and every
 # tick it ran, measured by painting the stack); the largest must be <= STACK_LIMIT.
 # Inputs: RUN, IDLE, TYPICAL, FRAMES, TELEMETRY, PARAMS, ENCODE, STORE, PLANT, TICKS, LIMIT,
-# STACK_LIMIT.
+# STACK_LIMIT; FIGURES (optional): a file for the figures report.
 function(cycles_of program out_var)
     execute_process(COMMAND ${RUN} -v ${program} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
@@ -66,6 +66,18 @@ message("  encode  (typical, plus encoding the parameter block):  ${encode_per_t
 message("  store   (typical, plus starting the journal's store): ${store_per_tick} cycles, ${store_insns} instructions")
 message("  limit ${LIMIT} cycles")
 message("stack high-water below main, largest of all programs: ${stack_max} B (limit ${STACK_LIMIT} B)")
+if(DEFINED FIGURES)  # for the figures report (tests/figures)
+    set(figures "")
+    foreach(case typical frames telem params encode store)
+        set(key ${case})
+        if(case STREQUAL "telem")
+            set(key telemetry)
+        endif()
+        string(APPEND figures "${key} = ${${case}_per_tick}\n${key}_limit = ${LIMIT}\n")
+    endforeach()
+    string(APPEND figures "stack_high_water_bytes = ${stack_max}\nstack_high_water_bytes_limit = ${STACK_LIMIT}\n")
+    file(WRITE ${FIGURES} "${figures}")
+endif()
 if(stack_max EQUAL 0 OR stack_max GREATER STACK_LIMIT)
     message(FATAL_ERROR "stack high-water ${stack_max} B is missing or over ${STACK_LIMIT} B")
 endif()
