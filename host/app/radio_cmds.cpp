@@ -38,7 +38,8 @@ void add_radio_option(CLI::App* cmd, std::string& radio, int& team) {
                     "Where the radio is: tty:PATH[?baud=N], usb:VID:PID[:SERIAL][?baud=N], udp:HOST:PORT (rd robot "
                     "--udp), sim:ID[,ID...] (simulated robots in this process)")
         ->required();
-    cmd->add_option("--team", team, "The team id in the frames (the robots' team_id parameter)")
+    cmd->add_option("--team", team,
+                    "The team id in the frames (the robots' team_id parameter; default: [radio] team_id)")
         ->check(CLI::Range(0, 255));
 }
 
@@ -256,6 +257,11 @@ void add_radio_commands(CLI::App& app, RadioCommands& c) {
     g_image_pack->add_option("-o,--output", im.output, "The image file to write")->required();
     g_image_show = c.image->add_subcommand("show", "Check an image file and say what it holds");
     g_image_show->add_option("FILE", im.input, "The image file")->required();
+}
+
+void default_radio_team(RadioCommands& c, std::uint8_t team_id) {
+    if (c.bench->get_option("--team")->count() == 0) c.bench_options.team = team_id;
+    if (c.flash->get_option("--team")->count() == 0) c.flash_options.team = team_id;
 }
 
 int run_radio_commands(RadioCommands& c) {

@@ -28,7 +28,7 @@ CLI::App* add_robot_command(CLI::App& app, RobotOptions& o) {
         "robot", "Run simulated robots (the firmware on a physical model) behind a simulated modem on a pty or UDP");
     auto& d = o.desk;
     cmd->add_option("--id", d.ids, "Robot id (repeatable: one robot each)")->check(CLI::Range(0, 15))->required();
-    cmd->add_option("--team", d.team, "Team id the robots answer to (the frames' team field)")
+    cmd->add_option("--team", d.team, "Team id the robots answer to (default: [radio] team_id)")
         ->check(CLI::Range(0, 255));
     cmd->add_option("--udp", o.udp_port,
                     "Serve the host modem's serial port on this UDP port instead of a pty (0: any)")

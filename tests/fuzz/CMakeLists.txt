@@ -30,7 +30,15 @@ rd_add_fuzzer(fuzz_modem_receiver modem_receiver_fuzz.cpp)
 rd_add_fuzzer(fuzz_tbn_parser tbn_parser_fuzz.cpp)
 rd_add_fuzzer(fuzz_radio_uri radio_uri_fuzz.cpp LIBS rd_radio MAX_LEN 128)
 rd_add_fuzzer(fuzz_vision_packet vision_packet_fuzz.cpp LIBS rd_perception MAX_LEN 2048)
-rd_add_fuzzer(fuzz_log_reader log_reader_fuzz.cpp LIBS rd_perception rd_log MAX_LEN 2048)
+# Through the whole loop with a controller, coverage-guided in rd_loop: slower per run.
+rd_add_fuzzer(fuzz_log_reader log_reader_fuzz.cpp LIBS rd_loop MAX_LEN 2048 RUNS 100000)
+# A TOML parse (and, when it loads, a write and a second parse) is slow: fewer runs.
+rd_add_fuzzer(fuzz_config config_fuzz.cpp LIBS rd_config MAX_LEN 8192 RUNS 25000)
+# The documented default file and a file with one of each error as starting points.
+file(COPY ${PROJECT_SOURCE_DIR}/host/config/rd.toml DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/fuzz_config.corpus)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_config.corpus/seed_errors.toml
+     "[team]\ncolour = \"blue\"\n[network]\nvision_port = 70000\n[tracker.ball]\nbirth_min_samples = 2.5\n"
+     "[trackr]\nx = 1\n[robot]\nv_max_mps = 0\n")
 # Reflection per game event makes an execution slow: fewer in CTest, longer in release checks.
 rd_add_fuzzer(fuzz_referee referee_fuzz.cpp LIBS rd_referee MAX_LEN 2048 RUNS 100000)
 rd_add_fuzzer(fuzz_log_seek log_seek_fuzz.cpp LIBS rd_log MAX_LEN 4096)
@@ -54,7 +62,7 @@ target_compile_options(fuzz_image_updater PRIVATE -fno-sanitize=vptr)
 
 # Valid packets and logs as starting points for the perception fuzzers.
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE rd_vision rd_referee rd_log rd_perception_testkit)
+target_link_libraries(fuzz_make_seeds PRIVATE rd_vision rd_referee rd_log rd_loop rd_perception_testkit)
 rd_target_defaults(fuzz_make_seeds)
 rd_add_test(fuzz-perception-seeds COMMAND fuzz_make_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_vision_packet.corpus
                                           ${CMAKE_CURRENT_BINARY_DIR}/fuzz_log_reader.corpus

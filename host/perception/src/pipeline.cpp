@@ -2,6 +2,7 @@
 
 #include "rd/tracker/prediction.hpp"
 #include "rd/world/build_snapshot.hpp"
+#include "rd/world/team_frame.hpp"
 
 namespace rd::perception {
 
@@ -54,6 +55,8 @@ std::shared_ptr<const world::Snapshot> Pipeline::on_vision(std::int64_t receive_
     in.cameras = cameras_;
     in.ball_models = ball_models_;
     in.vision_source = vision_source_;
+    in.telemetry = telemetry_;
+    in.flipped_markings = flipped_markings_;
     ++stats_.snapshots;
     return std::make_shared<const world::Snapshot>(world::build_snapshot(in));
 }
@@ -76,18 +79,31 @@ void Pipeline::on_geometry(const vision::VisionPacket& packet) {
     cameras_ = std::make_shared<const std::vector<vision::CameraInfo>>(packet.cameras);
     ball_models_ = packet.ball_models;
     tracker_.set_geometry(field_, packet.ball_models);
+    flipped_markings_ = field_.markings
+                            ? std::make_shared<const vision::FieldMarkings>(world::rotated_markings(*field_.markings))
+                            : nullptr;
 }
 
-void Pipeline::on_command(std::int64_t sent_ns, std::uint8_t robot_id, double vx_mps, double vy_mps,
-                          double omega_radps) {
-    // Without a vision frame there is no clock to put the command on, and nothing to predict.
+void Pipeline::on_commands(std::int64_t sent_ns, const codec::CommandFrame& sent) {
+    // Without a vision frame there is no clock to put the commands on, and nothing to predict.
     if (!vision_minus_host_s_) {
-        ++stats_.commands_refused;
+        stats_.commands_refused += sent.robot_count;
         return;
     }
-    const tracker::SentCommand c{static_cast<double>(sent_ns) * kNsToS + *vision_minus_host_s_, vx_mps, vy_mps,
-                                 omega_radps};
-    if (!commands_.record(robot_id, c)) ++stats_.commands_refused;
+    const double t_sent_s = static_cast<double>(sent_ns) * kNsToS + *vision_minus_host_s_;
+    for (const codec::RobotCommand& c : sent.active()) {
+        const tracker::SentCommand s{t_sent_s, c.vx_mps, c.vy_mps, c.omega_radps};
+        if (!commands_.record(c.robot_id, s)) ++stats_.commands_refused;
+    }
+}
+
+void Pipeline::on_telemetry(std::int64_t receive_ns, const codec::Telemetry& telemetry) {
+    if (telemetry.robot_id >= telemetry_.size()) {
+        ++stats_.telemetry_refused;
+        return;
+    }
+    ++stats_.telemetry_accepted;
+    telemetry_[telemetry.robot_id] = world::TelemetryReport{receive_ns, telemetry};
 }
 
 }  // namespace rd::perception

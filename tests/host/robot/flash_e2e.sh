@@ -77,7 +77,7 @@ printf '\x5a' | dd of="$work/corrupted.rdimg" bs=1 seek=4000 conv=notrunc status
 out=$(timeout 60 "$rd" flash --radio "$radio" --robot 3 "$work/corrupted.rdimg" 2>&1) && fail "a corrupted image went"
 [[ $out == *"corrupted: the payload's CRC-32"* ]] || fail "corrupted: $out"
 stop_robot
-python3 - "$work/refuse/team0-robot3.image.update" <<'PY' || fail "the update area was written"
+python3 - "$work/refuse/team1-robot3.image.update" <<'PY' || fail "the update area was written"
 import sys
 data = open(sys.argv[1], "rb").read()
 units = int.from_bytes(data[8:12], "little") // 256

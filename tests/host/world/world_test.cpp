@@ -1,8 +1,10 @@
-// World snapshots: the team-relative frame, which half is ours, referee fields, the
-// lock-free store, and the digest replays are compared by.
+// World snapshots: the team-relative frame, which half is ours, referee fields, our
+// robots' telemetry, the lock-free store, and the digest replays are compared by.
 #include <cmath>
+#include <memory>
 #include <numbers>
 
+#include "rd/codec/robot_faults.hpp"
 #include "rd/world/build_snapshot.hpp"
 #include "rd/world/digest.hpp"
 #include "rd/world/team_frame.hpp"
@@ -84,6 +86,89 @@ TEST(BuildSnapshot, YellowDefendingPlusXIsFlipped) {
     CHECK(s.referee.ours);
     LONGS_EQUAL(0, s.referee.our_goalkeeper_id);
     LONGS_EQUAL(9, s.referee.their_goalkeeper_id);
+    // No vision-frame positions left inside the snapshot: the referee's are flipped too.
+    DOUBLES_EQUAL(-2.0, s.referee.last_message->designated_position_m->x(), 0.0);
+    DOUBLES_EQUAL(1.0, s.referee.last_message->designated_position_m->y(), 0.0);
+    DOUBLES_EQUAL(-1.0, s.referee.game.ball_at_kick_m->x(), 0.0);
+    DOUBLES_EQUAL(-2.0, s.referee.game.ball_at_kick_m->y(), 0.0);
+    CHECK(in.game.ball_at_kick_m->x() == 1.0);  // the input is left alone
+}
+
+TEST(BuildSnapshot, RefereeEventsAndFieldMarkingsComeInTheTeamFrame) {
+    auto msg = referee_message(false);  // yellow (us) defends +x: flipped
+    referee::GameEvent e;
+    e.type = referee::GameEventType::BotTooFastInStop;
+    e.location_m = Eigen::Vector2d(1.0, -2.0);
+    e.ball_location_m = Eigen::Vector2d(3.0, 0.5);
+    msg.game_events = {e};
+    vision::FieldMarkings m;
+    m.lines.push_back({"LeftGoalLine", vision::FieldShape::LeftGoalLine, {-4.5, -3.0}, {-4.5, 3.0}, 0.01});
+    m.lines.push_back({"TopTouchLine", vision::FieldShape::TopTouchLine, {-4.5, 3.0}, {4.5, 3.0}, 0.01});
+    m.arcs.push_back(
+        {"CenterCircle", vision::FieldShape::CenterCircle, {0.25, 0.0}, 0.5, 0.0, 2 * std::numbers::pi, 0.01});
+    world::SnapshotInputs in;
+    in.referee = &msg;
+    in.field.markings = std::make_shared<const vision::FieldMarkings>(m);
+    const world::Snapshot s = world::build_snapshot(in);
+    CHECK(s.flipped);
+    const auto& ev = s.referee.last_message->game_events.at(0);
+    DOUBLES_EQUAL(-1.0, ev.location_m->x(), 0.0);
+    DOUBLES_EQUAL(2.0, ev.location_m->y(), 0.0);
+    DOUBLES_EQUAL(-3.0, ev.ball_location_m->x(), 0.0);
+    CHECK_FALSE(ev.kick_location_m.has_value());
+    DOUBLES_EQUAL(-1.0, s.referee.game_events.at(0).location_m->x(), 0.0);  // the typed copy agrees
+    const auto& lines = s.field.markings->lines;
+    CHECK(lines[0].shape == vision::FieldShape::RightGoalLine);  // the vision's left is our +x
+    DOUBLES_EQUAL(4.5, lines[0].p1_m.x(), 0.0);
+    STRCMP_EQUAL("LeftGoalLine", lines[0].name.c_str());  // named as the vision sent it
+    CHECK(lines[1].shape == vision::FieldShape::BottomTouchLine);
+    DOUBLES_EQUAL(-3.0, lines[1].p1_m.y(), 0.0);
+    const auto& arc = s.field.markings->arcs[0];
+    DOUBLES_EQUAL(-0.25, arc.center_m.x(), 0.0);
+    DOUBLES_EQUAL(2 * std::numbers::pi, arc.a2_rad - arc.a1_rad, 1e-12);  // still a full circle
+    DOUBLES_EQUAL(-4.5, m.lines[0].p1_m.x(), 0.0);                        // the input is left alone
+    // Not flipped: the vision's markings, shared as they are.
+    world::SnapshotInputs same = in;
+    same.referee = nullptr;
+    CHECK(world::build_snapshot(same).field.markings == in.field.markings);
+}
+
+TEST(BuildSnapshot, TelemetryOfOurRobotsWithItsAge) {
+    std::array<std::optional<world::TelemetryReport>, 16> reports;
+    codec::Telemetry t;
+    t.robot_id = 4;
+    t.sequence = 77;
+    t.battery_V = 15.5f;
+    t.capacitor_V = 180.0f;
+    t.ir_pairs_blocked = 0b101;
+    t.ball_detected = true;
+    t.kicker_state = codec::KickerState::Ready;
+    t.wheel_speed_radps = {1.0f, -2.0f, 3.0f, -4.0f};
+    t.faults = codec::fault_bit(codec::RobotFault::BatteryLow);
+    t.last_command_sequence = 300;
+    t.link_quality = 0.95f;
+    reports[4] = world::TelemetryReport{1'000'000'000, t};
+    reports[1] = world::TelemetryReport{1'200'000'000, codec::Telemetry{}};
+    world::SnapshotInputs in;
+    in.receive_ns = 1'250'000'000;
+    in.telemetry = reports;
+    const world::Snapshot s = world::build_snapshot(in);
+    LONGS_EQUAL(2, s.telemetry.size());
+    LONGS_EQUAL(1, s.telemetry[0].id);  // sorted by id
+    const world::RobotTelemetry& r = s.telemetry[1];
+    LONGS_EQUAL(4, r.id);
+    LONGS_EQUAL(77, r.sequence);
+    DOUBLES_EQUAL(15.5, r.battery_V, 1e-6);
+    DOUBLES_EQUAL(180.0, r.capacitor_V, 1e-6);
+    LONGS_EQUAL(0b101, r.ir_pairs_blocked);
+    CHECK(r.ball_sensed);
+    CHECK(r.kicker_state == codec::KickerState::Ready);
+    DOUBLES_EQUAL(-4.0, r.wheel_speed_radps[3], 1e-6);
+    LONGS_EQUAL(codec::fault_bit(codec::RobotFault::BatteryLow), r.faults);
+    LONGS_EQUAL(300, r.last_command_sequence);
+    DOUBLES_EQUAL(0.95, r.link_quality, 1e-6);
+    DOUBLES_EQUAL(0.25, r.age_s, 1e-12);
+    DOUBLES_EQUAL(0.05, s.telemetry[0].age_s, 1e-12);
 }
 
 TEST(BuildSnapshot, BlueDefendingMinusXIsNotFlipped) {

@@ -32,6 +32,8 @@ class RadioThread {
     void send_command(std::span<const std::uint8_t> frame);
     [[nodiscard]] RadioStats stats() const;
     [[nodiscard]] std::vector<std::string> take_notices();
+    // False while the transport fails (the last poll's error), e.g. a USB modem unplugged.
+    [[nodiscard]] bool transport_up() const;
     [[nodiscard]] std::string describe() const { return describe_; }
 
    private:
