@@ -292,7 +292,8 @@ Exit Bench::wheels(float speed_radps, double seconds) {
             "{}: wheel {}: asked {:+.1f} rad/s, {:+.1f} rad/s held ({:.0f}%), {}; the others up "
             "to {:.1f} rad/s",
             who(), wheel, speed_radps, held, 100.0 * held / speed_radps,
-            good ? fmt::format("90% after {:.2f} s", reached_s) : std::string("never reached 90%"), others));
+            reached_s >= 0.0 ? fmt::format("90% after {:.2f} s", reached_s) : std::string("never reached 90%"),
+            others));
     }
     if (!all_good) out_.line(fmt::format("rd bench: {}: a wheel did not follow (motor, gear, encoder?)", who()));
     return all_good ? Exit::Ok : Exit::NotDone;

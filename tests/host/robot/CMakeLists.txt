@@ -17,3 +17,8 @@ rd_add_test(rd-radio-errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/radio_errors_e2e
 rd_add_test(rd-perceive-radio
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/perceive_radio_e2e.sh $<TARGET_FILE:rd> $<TARGET_FILE:make_match_log>
             $<TARGET_FILE:play_log_udp> ${PROJECT_SOURCE_DIR}/host/playbook)
+# These run on the wall clock (rd robot in real time, the tools' own timeouts): alone, so
+# a parallel suite cannot starve them into a timeout (with ctest -j2, two processors).
+set_tests_properties(${RD_TEST_PREFIX}rd-robot-pty ${RD_TEST_PREFIX}rd-robot-udp ${RD_TEST_PREFIX}rd-bench-e2e
+                     ${RD_TEST_PREFIX}rd-flash-e2e ${RD_TEST_PREFIX}rd-radio-errors ${RD_TEST_PREFIX}rd-perceive-radio
+                     PROPERTIES PROCESSORS 2)

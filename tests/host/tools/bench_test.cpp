@@ -87,6 +87,18 @@ TEST(BenchOnSim, TheDribblerReachesItsSpeed) {
     DOUBLES_EQUAL(0.0, rig->robot(3).dribbler().roller_speed_radps, 5.0);  // stopped after the second
 }
 
+TEST(BenchOnSim, AJammedWheelIsReported) {
+    auto options = t::desk({3});
+    options.faults.push_back({rd::simboard::FaultKind::MotorStalled, 2.0f, false, std::nullopt});
+    rig = std::make_unique<t::SimRig>(options);
+    bench = std::make_unique<Bench>(*rig->station, rig->out, config, rig->stop);
+    LONGS_EQUAL(static_cast<int>(Exit::NotDone), static_cast<int>(bench->wheels(20.0f, 1.0)));
+    CHECK(rig->out.said("wheel 1: asked +20.0 rad/s"));
+    CHECK(rig->out.said("wheel 2: asked +20.0 rad/s, +0.0 rad/s held (0%), never reached 90%"));
+    CHECK(rig->out.said("a wheel did not follow"));
+    CHECK_FALSE(rig->out.said("after -"));  // no time for a speed never reached
+}
+
 TEST(BenchOnSim, EachWheelFollows) {
     LONGS_EQUAL(static_cast<int>(Exit::Ok), static_cast<int>(bench->wheels(20.0f, 1.0)));
     for (int w = 0; w < 4; ++w) CHECK(rig->out.said("wheel " + std::to_string(w) + ": asked +20.0 rad/s"));
