@@ -21,6 +21,7 @@ RadioThread::~RadioThread() {
 void RadioThread::send_command(std::span<const std::uint8_t> frame) {
     {
         std::lock_guard lock(mutex_);
+        if (command_) ++overwritten_;
         command_.emplace(frame.begin(), frame.end());
     }
     wake_.notify_all();
@@ -28,7 +29,9 @@ void RadioThread::send_command(std::span<const std::uint8_t> frame) {
 
 RadioStats RadioThread::stats() const {
     std::lock_guard lock(mutex_);
-    return stats_;
+    RadioStats s = stats_;
+    s.replaced += overwritten_;
+    return s;
 }
 
 bool RadioThread::transport_up() const {

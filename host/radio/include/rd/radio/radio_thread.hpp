@@ -30,6 +30,7 @@ class RadioThread {
 
     // Thread-safe; returns at once.
     void send_command(std::span<const std::uint8_t> frame);
+    // The radio's, with the commands replaced here before the radio saw them in `replaced`.
     [[nodiscard]] RadioStats stats() const;
     [[nodiscard]] std::vector<std::string> take_notices();
     // False while the transport fails (the last poll's error), e.g. a USB modem unplugged.
@@ -46,6 +47,7 @@ class RadioThread {
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<std::vector<std::uint8_t>> command_;  // waiting for the radio thread
+    std::uint64_t overwritten_ = 0;                     // commands a newer one replaced before the thread took them
     std::vector<std::string> notices_;
     std::string last_error_;
     RadioStats stats_{};
