@@ -28,10 +28,10 @@
 // here on its own task, in ticks that neither decoded a frame nor sent telemetry.
 #include <cstdint>
 
-#include "app/robot_config.hpp"
 #include "app/scheduler.hpp"
 #include "ballsense/ball_sense.hpp"
 #include "boot/image_updater.hpp"
+#include "config/robot_config.hpp"
 #include "dribbler/dribbler.hpp"
 #include "kicker/kicker.hpp"
 #include "link/link.hpp"

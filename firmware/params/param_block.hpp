@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <span>
 
-#include "app/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "params/param_table.hpp"
 
 namespace rd::fw {

@@ -10,7 +10,7 @@
 #include <array>
 #include <cstdint>
 
-#include "app/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "params/param_block.hpp"
 #include "params/param_journal.hpp"
 

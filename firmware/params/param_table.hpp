@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <span>
 
-#include "app/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "rd/codec/param_specs.hpp"
 
 namespace rd::fw {

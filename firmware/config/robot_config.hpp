@@ -1,13 +1,15 @@
 #pragma once
 // Everything the robot is configured with: one struct per module, and the robot's own
 // settings. Tunable fields are listed, with ids and ranges, in params/param_table.
+// config/ includes no module: the modules, params/ and app/ include it, so the
+// dependency runs one way.
 #include <cstdint>
 
-#include "ballsense/ball_sense.hpp"
-#include "dribbler/dribbler.hpp"
-#include "kicker/kicker.hpp"
-#include "link/link.hpp"
-#include "motion/motion_controller.hpp"
+#include "config/ball_sense_config.hpp"
+#include "config/dribbler_config.hpp"
+#include "config/kicker_config.hpp"
+#include "config/link_config.hpp"
+#include "config/motion_config.hpp"
 
 namespace rd::fw {
 
