@@ -23,14 +23,14 @@ std::uint32_t to_micros(float seconds) {
 
 Robot::Robot(const RobotHal& hal)
     : analog_(hal.analog),
+      reset_(hal.reset),
       link_(hal.uart),
       motion_(hal.wheels),
       dribbler_(hal.dribbler),
       ball_sense_(hal.ir),
       kicker_(KickerIo{hal.booster, hal.solenoids, hal.analog}),
       keeper_(hal.param_flash),
-      updater_(hal.image_flash),
-      reset_(hal.reset) {
+      updater_(hal.image_flash) {
     link_.set_flash_sink(this);
 }
 

@@ -130,7 +130,23 @@ class Robot final : private FlashFrameSink {
     [[nodiscard]] bool reconfigure(ParamModule module);
     [[nodiscard]] ParamReadings readings() const;
 
+    // The robot's own state first, the modules after it: every tick reads it, and
+    // the SH2A reaches the start of an object with the shortest instructions.
     hal::AnalogInputs& analog_;
+    hal::SystemReset& reset_;
+    Scheduler<kRobotTaskCount> scheduler_{};
+    bool configured_ = false;
+    bool telemetry_deferred_ = false;
+    bool bench_dribble_ = false;
+    bool bench_wheel_ = false;
+    float battery_V_ = 0.0f;
+    std::uint16_t boot_faults_ = 0;
+    RunningImage image_{};
+    hal::Micros now_us_ = 0;  // of the last configure or tick
+    std::uint32_t ticks_ = 0;
+    std::uint32_t persisted_changes_ = 0;
+    hal::Micros bench_dribble_until_us_ = 0;
+    hal::Micros bench_wheel_until_us_ = 0;
     Link link_;
     MotionController motion_;
     Dribbler dribbler_;
@@ -138,21 +154,7 @@ class Robot final : private FlashFrameSink {
     Kicker kicker_;
     ParamKeeper keeper_;
     ImageUpdater updater_;
-    hal::SystemReset& reset_;
-    Scheduler<kRobotTaskCount> scheduler_{};
     RobotConfig config_{};
-    bool configured_ = false;
-    bool telemetry_deferred_ = false;
-    float battery_V_ = 0.0f;
-    std::uint16_t boot_faults_ = 0;
-    RunningImage image_{};
-    hal::Micros now_us_ = 0;  // of the last configure or tick
-    std::uint32_t ticks_ = 0;
-    std::uint32_t persisted_changes_ = 0;
-    bool bench_dribble_ = false;
-    hal::Micros bench_dribble_until_us_ = 0;
-    bool bench_wheel_ = false;
-    hal::Micros bench_wheel_until_us_ = 0;
 };
 
 }  // namespace rd::fw

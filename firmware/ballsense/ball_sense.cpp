@@ -50,18 +50,14 @@ void BallSense::evaluate(std::size_t i, std::uint16_t on_counts, hal::Micros now
         return c <= config_.rail_low_counts || c >= config_.rail_high_counts;
     };
     const bool at_rail = at_rail_counts(on_counts) && at_rail_counts(p.off_counts);
-    if (at_rail && !p.at_rail) p.rail_since_us = now_us;
-    p.at_rail = at_rail;
-    if (at_rail && hal::elapsed_us(now_us, p.rail_since_us) >= config_.receiver_dead_timeout_ms * 1000u) {
+    if (p.at_rail.update(at_rail, now_us, config_.receiver_dead_timeout_ms)) {
         status_.receiver_dead_mask = static_cast<std::uint8_t>(status_.receiver_dead_mask | bit);
     } else if (!at_rail) {
         status_.receiver_dead_mask = static_cast<std::uint8_t>(status_.receiver_dead_mask & ~bit);
     }
 
     const bool dark = !at_rail && signal < static_cast<float>(config_.dead_signal_counts);
-    if (dark && !p.dark) p.dark_since_us = now_us;
-    p.dark = dark;
-    if (dark && hal::elapsed_us(now_us, p.dark_since_us) >= config_.emitter_dead_timeout_ms * 1000u) {
+    if (p.dark.update(dark, now_us, config_.emitter_dead_timeout_ms)) {
         status_.emitter_dead_mask = static_cast<std::uint8_t>(status_.emitter_dead_mask | bit);
     } else if (!dark) {
         status_.emitter_dead_mask = static_cast<std::uint8_t>(status_.emitter_dead_mask & ~bit);

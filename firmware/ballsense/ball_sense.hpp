@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "config/ball_sense_config.hpp"
+#include "control/timing.hpp"
 #include "rd/hal/clock.hpp"
 #include "rd/hal/ir_pairs.hpp"
 
@@ -47,11 +48,9 @@ class BallSense {
     struct Pair {
         std::uint16_t off_counts = 0;
         bool blocked = false;
-        std::uint8_t disagree = 0;      // consecutive samples contradicting `blocked`
-        hal::Micros dark_since_us = 0;  // no emitter light since
-        bool dark = false;
-        hal::Micros rail_since_us = 0;  // at a rail since
-        bool at_rail = false;
+        std::uint8_t disagree = 0;  // consecutive samples contradicting `blocked`
+        HeldFor dark{};             // no emitter light
+        HeldFor at_rail{};          // at an ADC rail in both phases
     };
 
     [[nodiscard]] static bool valid(const BallSenseConfig& config);

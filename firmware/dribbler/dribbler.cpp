@@ -56,9 +56,7 @@ void Dribbler::step(hal::Micros now_us) {
 
     const float want = std::fabs(status_.target_radps);
     const bool stalling = want > 1.0f && std::fabs(status_.speed_radps) < 0.1f * want;
-    if (stalling && !stalling_) stall_since_us_ = now_us;
-    stalling_ = stalling;
-    if (stalling && hal::elapsed_us(now_us, stall_since_us_) >= config_.stall_timeout_ms * 1000u) status_.fault = true;
+    if (stall_.update(stalling, now_us, config_.stall_timeout_ms)) status_.fault = true;
     if (status_.fault) duty = 0.0f;
 
     status_.duty = duty;

@@ -6,6 +6,7 @@
 #include "config/dribbler_config.hpp"
 #include "control/encoder.hpp"
 #include "control/pi_controller.hpp"
+#include "control/timing.hpp"
 #include "rd/hal/clock.hpp"
 #include "rd/hal/motors.hpp"
 
@@ -38,10 +39,9 @@ class Dribbler {
     DribblerConfig config_{};
     PidController pid_{};
     std::uint16_t last_count_ = 0;
-    hal::Micros last_step_us_ = 0;
-    hal::Micros stall_since_us_ = 0;
-    bool stalling_ = false;
     bool started_ = false;
+    hal::Micros last_step_us_ = 0;
+    HeldFor stall_{};
     DribblerStatus status_{};
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/timing.hpp"
 #include "rd/codec/robot_faults.hpp"
 
 namespace rd::fw {
@@ -14,10 +15,6 @@ using codec::RobotFault;
 constexpr std::uint16_t kLatchedFaults = fault_bit(RobotFault::ChargeTimeout) | fault_bit(RobotFault::NoVoltageRise) |
                                          fault_bit(RobotFault::OverVoltage) |
                                          fault_bit(RobotFault::BoosterOverTemperature);
-
-bool time_reached(hal::Micros now_us, hal::Micros since_us, std::uint32_t ms) {
-    return hal::elapsed_us(now_us, since_us) >= ms * 1000u;
-}
 
 // Non-decreasing pulse over [0, max_speed]: d(pulse)/dv = c1 + 2 c2 v is linear in v,
 // so it is enough to check both ends.
@@ -119,7 +116,7 @@ KickerConditions Kicker::conditions(hal::Micros now_us, bool ball_sensed, bool p
     set(KickerCondition::PulseDone, !pulse_active && (pulse_seen_ || kicking_steps_ >= 2));
     set(KickerCondition::DischargeWanted, discharge_wanted);
     set(KickerCondition::Discharged, !discharge_wanted && v <= config_.safe_V);
-    set(KickerCondition::CooldownDone, time_reached(now_us, state_since_us_, config_.cooldown_ms));
+    set(KickerCondition::CooldownDone, timed_out(now_us, state_since_us_, config_.cooldown_ms));
     set(KickerCondition::KickNow, now_request_.kind != codec::KickKind::None && enough && link_ok_);
     set(KickerCondition::ArmRequested, arm_active && link_ok_);
     set(KickerCondition::BallSensedAndCharged, ball_sensed && enough);
@@ -136,7 +133,7 @@ void Kicker::update_faults(hal::Micros now_us) {
     auto latch = [this](RobotFault f) { status_.faults = static_cast<std::uint16_t>(status_.faults | fault_bit(f)); };
     if (v >= config_.over_voltage_V) latch(RobotFault::OverVoltage);
     if (temperature_C_ >= config_.max_temperature_C) latch(RobotFault::BoosterOverTemperature);
-    if (status_.state == KickerState::Charging && time_reached(now_us, state_since_us_, config_.charge_timeout_ms))
+    if (status_.state == KickerState::Charging && timed_out(now_us, state_since_us_, config_.charge_timeout_ms))
         latch(RobotFault::ChargeTimeout);
     // "No voltage rise": while the booster runs, each window must gain min_rise_V.
     if (!status_.booster_on) {
@@ -145,7 +142,7 @@ void Kicker::update_faults(hal::Micros now_us) {
         rise_window_open_ = true;
         rise_window_start_us_ = now_us;
         rise_window_start_V_ = v;
-    } else if (time_reached(now_us, rise_window_start_us_, config_.no_rise_window_ms)) {
+    } else if (timed_out(now_us, rise_window_start_us_, config_.no_rise_window_ms)) {
         if (v - rise_window_start_V_ < config_.min_rise_V) latch(RobotFault::NoVoltageRise);
         rise_window_start_us_ = now_us;
         rise_window_start_V_ = v;
@@ -191,7 +188,7 @@ void Kicker::fire(const KickRequest& kick) {
 
 void Kicker::discharge_pulse(hal::Micros now_us, bool pulse_active) {
     if (status_.capacitor_V <= config_.safe_V || pulse_active) return;
-    if (!time_reached(now_us, last_discharge_us_, config_.discharge_period_ms)) return;
+    if (!timed_out(now_us, last_discharge_us_, config_.discharge_period_ms)) return;
     last_discharge_us_ = now_us;
     io_.solenoids.fire(hal::Solenoid::Straight, config_.discharge_pulse_us);
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "control/timing.hpp"
+
 namespace rd::fw {
 namespace {
 
@@ -11,10 +13,6 @@ constexpr std::size_t kUartChunk = 64;
 constexpr std::size_t kMaxChunksPerStep = 4;  // 256 bytes/ms: far above the modem's rate
 constexpr std::size_t kMaxTbnFrameBytes =
     std::max({codec::kTelemetryFrameBytes, codec::kParamValueFrameBytes, codec::kFlashStatusFrameBytes});
-
-bool timed_out(hal::Micros now_us, hal::Micros since_us, std::uint32_t ms) {
-    return hal::elapsed_us(now_us, since_us) >= ms * 1000u;
-}
 
 }  // namespace
 

@@ -97,14 +97,11 @@ void MotionController::measure(float dt_s) {
 void MotionController::update_stall(std::size_t wheel, hal::Micros now_us) {
     const float want = std::fabs(status_.wheel_setpoint_radps[wheel]);
     const bool stalling = want > 1.0f && std::fabs(status_.wheel_speed_radps[wheel]) < config_.stall_fraction * want;
-    if (stalling && !stalling_[wheel]) stall_since_us_[wheel] = now_us;
-    stalling_[wheel] = stalling;
+    const bool stalled = stall_[wheel].update(stalling, now_us, config_.stall_timeout_ms);
     const auto bit = static_cast<std::uint8_t>(1u << wheel);
     // A stalled wheel is released once it is commanded to stand still.
     if (want <= 1.0f) status_.stalled_wheels = static_cast<std::uint8_t>(status_.stalled_wheels & ~bit);
-    if (stalling && hal::elapsed_us(now_us, stall_since_us_[wheel]) >= config_.stall_timeout_ms * 1000u) {
-        status_.stalled_wheels = static_cast<std::uint8_t>(status_.stalled_wheels | bit);
-    }
+    if (stalled) { status_.stalled_wheels = static_cast<std::uint8_t>(status_.stalled_wheels | bit); }
     status_.wheel_fault = status_.stalled_wheels != 0;
 }
 

@@ -11,6 +11,7 @@
 #include "config/motion_config.hpp"
 #include "control/encoder.hpp"
 #include "control/pi_controller.hpp"
+#include "control/timing.hpp"
 #include "motion/kinematics.hpp"
 #include "rd/hal/clock.hpp"
 #include "rd/hal/motors.hpp"
@@ -64,8 +65,7 @@ class MotionController {
     std::array<PidController, kWheelCount> pid_{};
     std::array<std::uint16_t, kWheelCount> last_counts_{};
     WheelSpeeds raw_wheel_radps_{};
-    std::array<hal::Micros, kWheelCount> stall_since_us_{};
-    std::array<bool, kWheelCount> stalling_{};
+    std::array<HeldFor, kWheelCount> stall_{};
     hal::Micros last_step_us_ = 0;
     bool started_ = false;
     bool wheel_test_ = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "control/timing.hpp"
 #include "rd/codec/byte_io.hpp"
 #include "rd/codec/crc16.hpp"
 
@@ -187,7 +188,7 @@ void ParamJournal::step(hal::Micros now_us) {
     const auto st = flash_.poll();
     if (st == hal::FlashStatus::Busy) {
         const std::uint32_t limit_ms = phase_ == Phase::Erasing ? config_.erase_timeout_ms : config_.program_timeout_ms;
-        if (hal::elapsed_us(now_us, started_us_) >= limit_ms * 1000u) {
+        if (timed_out(now_us, started_us_, limit_ms)) {
             flash_.abort();
             fail(JournalError::Timeout, st);
         }

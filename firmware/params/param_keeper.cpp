@@ -1,5 +1,7 @@
 #include "params/param_keeper.hpp"
 
+#include "control/timing.hpp"
+
 namespace rd::fw {
 
 const char* to_string(ParamBoot boot) {
@@ -64,8 +66,8 @@ void ParamKeeper::step(hal::Micros now_us, const RobotConfig& config, std::uint3
     }
     if (generation != storing_generation_) retries_ = 0;  // a new change earns fresh attempts
     if (retries_ > config_.max_retries || !may_start) return;
-    if (hal::elapsed_us(now_us, changed_at_us_) < config_.settle_ms * 1000u) return;
-    if (retries_ > 0 && hal::elapsed_us(now_us, failed_at_us_) < config_.retry_after_ms * 1000u) return;
+    if (!timed_out(now_us, changed_at_us_, config_.settle_ms)) return;
+    if (retries_ > 0 && !timed_out(now_us, failed_at_us_, config_.retry_after_ms)) return;
     if (!encoded_ || storing_generation_ != generation) {
         block_size_ = encode_param_block(config, block_);
         storing_generation_ = generation;

@@ -2,6 +2,7 @@
 add_executable(firmware_tests
     main.cpp
     control/pi_controller_test.cpp
+    control/timing_test.cpp
     motion/kinematics_test.cpp
     motion/motion_controller_test.cpp
     dribbler/dribbler_test.cpp
@@ -27,7 +28,7 @@ target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(firmware_tests PRIVATE rd_firmware rd_hal_doubles rd_cpputest)
 rd_target_defaults(firmware_tests)
 rd_add_cpputest(firmware_tests GROUPS
-    PidController Encoder Kinematics MotionController Dribbler BallSense
+    PidController Encoder Timing Kinematics MotionController Dribbler BallSense
     KickerTable Kicker KickerProperty Link LinkHostFrames LinkModemHandshake ParamTable ParamBlock ParamJournal Robot RobotParams
     RobotBench RobotParamStore BootLoader ImageUpdater RobotFlash RobotStart)
 if(RD_SANITIZE)
