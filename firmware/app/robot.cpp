@@ -85,11 +85,7 @@ void Robot::run_link(hal::Micros now_us) {
         bench_wheel_ = false;
         motion_.end_wheel_test();
     }
-    // Failsafe: without a valid frame for the timeout, brake at the bounded
-    // deceleration, stop the dribbler and disarm (and discharge) the kicker. Without a
-    // command frame for the timeout (bench frames only), brake, stop the commanded
-    // dribbler speed and drop the commanded kicks; the kicker keeps its charge and a
-    // bench dribble or kick may run.
+    // The failsafe rule (link/failsafe.hpp).
     if (!link_.ok()) stop_bench_dribble();
     if (!link_.commanded()) {
         motion_.brake();  // ends a wheel test too

@@ -2,7 +2,7 @@
 // The robot: every module, wired together and stepped on the 1 kHz tick.
 // Modules never see each other; this is the only place that passes one module's
 // status to another (link -> motion/dribbler/kicker, ballsense -> kicker, all ->
-// telemetry), and the only place that applies the link failsafe.
+// telemetry), and the only place that applies the failsafe rule (link/failsafe.hpp).
 //
 // Bench and parameter requests from the host (see link.hpp) are acted on here:
 //   - BenchKick fires one kick through the kicker's own rules (bench_kick_*): by speed
@@ -10,16 +10,14 @@
 //   - BenchDribble runs the roller at the given speed (clamped to the dribbler's
 //     limit) for the given duration, at most kMaxBenchDribble_ms, then stops it. A
 //     command frame asking for a non-zero dribbler speed ends it (the command wins);
-//     a command with the dribbler at zero leaves it running. Link loss stops it.
+//     a command with the dribbler at zero leaves it running (the failsafe stops it).
 //   - ParamRead / ParamWrite go through the parameter table (params/param_table.hpp)
 //     and are answered with a ParamValue frame. A write is checked against the table,
 //     then the configuration with the new value is handed to the owning module's
 //     reconfigure(); if the module refuses, the old value stays (OutOfRange).
-// The wheels move only on command frames: without one for the failsafe timeout they
-// brake to zero, even while bench frames keep the link (and the kicker's charge) up.
 //   - BenchWheel turns one wheel on its own (the others held at zero) for the given
 //     duration, at most kMaxBenchDribble_ms; a command frame with a non-zero velocity
-//     ends it, and like every wheel motion it needs command frames (the failsafe brakes).
+//     ends it, and like every wheel motion it obeys the failsafe rule.
 //   - Flash frames go to the image updater (boot/image_updater.hpp), which writes a new
 //     image into the inactive image area; FlashQuery is answered with its status, and a
 //     committed image's FlashRestart restarts the robot (hal::SystemReset) into its

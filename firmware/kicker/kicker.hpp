@@ -63,11 +63,11 @@ class Kicker {
     // Takes the charge, discharge and kick fields of one accepted command.
     void command(const codec::RobotCommand& command, hal::Micros now_us);
     // Without the link, pending kick requests are dropped (disarmed) and the capacitor
-    // is discharged.
+    // is discharged (the failsafe rule, link/failsafe.hpp).
     void set_link_ok(bool ok);
     // Drops the kicks command frames asked for (immediate or armed), keeping the charge
-    // and a pending bench kick: the failsafe when command frames stop but bench frames
-    // keep the link up.
+    // and a pending bench kick: the failsafe rule (link/failsafe.hpp) without command
+    // frames.
     void disarm();
     // Bench test kicks, answered in the next step() like an immediate command kick:
     // fired if one could fire (capacitor at min_kick_fraction · target or above, not

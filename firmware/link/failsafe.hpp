@@ -1,11 +1,22 @@
 #pragma once
-// The link failsafe as a table: the robot starts in NoLink (nothing received since
-// start-up), is Active while valid frames for our robot keep arriving (command, bench
-// or parameter frames: all are the host talking to us), and goes Lost when none has
-// arrived for the timeout. Leaving Active is what stops the robot: brake, dribbler
-// off, kicker disarmed and discharged. The wheels have a stricter rule of their own
-// (the robot brakes them whenever no command frame has come for the timeout, see
-// Link::commanded()), so a bench session cannot leave a robot driving.
+// The failsafe rule. This is the one place it is stated; the link (which keeps the
+// time), the robot (which applies it, Robot::run_link) and the modules refer here.
+//
+//   - The link is ok (Link::ok(), state Active) while valid frames for our robot keep
+//     coming: command, bench or parameter frames, all the host talking to us, within
+//     failsafe_timeout_ms of each other. Flash frames do not count.
+//   - Link not ok (NoLink since start-up, or Lost): the wheels brake at the bounded
+//     deceleration, the dribbler stops (a bench dribble too), and the kicker drops
+//     every kick request and discharges.
+//   - The wheels have a stricter rule: they move only while the link is commanded
+//     (Link::commanded(): a command frame for our robot within failsafe_timeout_ms).
+//     With bench or parameter frames alone the wheels brake (a wheel test ends), the
+//     commanded dribbler speed and the commanded kicks are dropped; the kicker keeps
+//     its charge, and a bench dribble or bench kick may run. So a bench session cannot
+//     leave a robot driving, and a robot being flashed rests braked and discharged.
+//
+// The link state as a table: NoLink -> Active on a valid frame, Active -> Lost on the
+// timeout, Lost -> Active on a valid frame.
 #include <array>
 #include <cstdint>
 

@@ -10,9 +10,8 @@
 //
 // Bench and parameter frames (BenchKick, BenchDribble, ParamRead, ParamWrite) are
 // accepted if their CRC holds and they name our team and robot; they are handed to
-// the robot as HostRequests (a queue of kHostRequestQueue). Each is valid host
-// traffic: it refreshes the failsafe (the kicker keeps its charge, the dribbler is
-// allowed), but only command frames keep the wheels going (commanded()).
+// the robot as HostRequests (a queue of kHostRequestQueue). Each keeps the link ok,
+// but only command frames keep it commanded (the failsafe rule, failsafe.hpp).
 //
 // The host may resend a frame it got no answer to: a BenchKick, BenchDribble or
 // ParamWrite with the same sequence and CRC as the last accepted one of its kind,
@@ -32,8 +31,7 @@
 // Flash frames (flash_frames.hpp) for our team go straight to the FlashFrameSink the
 // robot set (FlashBegin and the controls only when our robot is in their mask); a
 // FlashData frame is only valid during the call, so it is never queued. They do not keep
-// the link up: a robot being flashed sees no command frames and rests in its failsafe
-// (braked, kicker discharged). FlashStatus replies go out like parameter values.
+// the link ok (failsafe.hpp). FlashStatus replies go out like parameter values.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -145,9 +143,8 @@ class Link final : public codec::ModemSink {
     // A reply is waiting for the modem or the modem has not answered the last packet.
     [[nodiscard]] bool sending() const { return reply_pending_ || awaiting_response_; }
 
-    // A valid frame for our robot (command, bench or parameter) within the failsafe timeout.
+    // The link is ok / commanded, as the failsafe rule (failsafe.hpp) defines them.
     [[nodiscard]] bool ok() const { return status_.state == LinkState::Active; }
-    // A command frame for our robot within the failsafe timeout: the wheels' failsafe.
     [[nodiscard]] bool commanded() const { return commands_fresh_; }
     // Modem packets handed to the frame decoder in the last step (the costly part).
     [[nodiscard]] std::uint32_t packets_this_step() const { return packets_this_step_; }
