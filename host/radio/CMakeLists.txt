@@ -23,3 +23,8 @@ rd_target_defaults(rd_radio)
 add_library(rd_radio_open STATIC src/open.cpp)
 target_link_libraries(rd_radio_open PUBLIC rd_radio rd_robot_desk)
 rd_target_defaults(rd_radio_open)
+
+# The radio in the live host loop (a CommandSink, the robots' telemetry as packets).
+add_library(rd_radio_loop STATIC src/loop_radio.cpp)
+target_link_libraries(rd_radio_loop PUBLIC rd_radio rd_loop)
+rd_target_defaults(rd_radio_loop)

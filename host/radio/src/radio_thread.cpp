@@ -31,6 +31,11 @@ RadioStats RadioThread::stats() const {
     return stats_;
 }
 
+bool RadioThread::transport_up() const {
+    std::lock_guard lock(mutex_);
+    return last_error_.empty();
+}
+
 std::vector<std::string> RadioThread::take_notices() {
     std::lock_guard lock(mutex_);
     return std::exchange(notices_, {});

@@ -1,7 +1,9 @@
 #pragma once
 // Estimates + referee + geometry -> Snapshot. Pure: same inputs, same snapshot.
 #include <optional>
+#include <span>
 
+#include "rd/codec/telemetry_frame.hpp"
 #include "rd/referee/game_state.hpp"
 #include "rd/referee/referee_message.hpp"
 #include "rd/tracker/estimates.hpp"
@@ -9,6 +11,12 @@
 #include "rd/world/snapshot.hpp"
 
 namespace rd::world {
+
+// A telemetry frame of one of our robots, as it arrived (host clock).
+struct TelemetryReport {
+    std::int64_t receive_ns = 0;
+    codec::Telemetry frame;
+};
 
 struct SnapshotInputs {
     std::uint64_t sequence = 0;
@@ -23,6 +31,10 @@ struct SnapshotInputs {
     std::shared_ptr<const std::vector<vision::CameraInfo>> cameras;
     std::optional<vision::BallModels> ball_models;
     vision::VisionSource vision_source = vision::VisionSource::Unknown;
+    std::span<const std::optional<TelemetryReport>> telemetry;  // indexed by robot id; empty: none
+    // The field markings rotated into the team frame, for a flipped snapshot (computed once
+    // per geometry by the caller); null: computed here.
+    std::shared_ptr<const vision::FieldMarkings> flipped_markings;
 };
 
 // The referee's game events in the team frame.

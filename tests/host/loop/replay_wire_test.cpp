@@ -1,6 +1,8 @@
-// Logs of the league's formats, built byte by byte, through the replay.
+// Logs of the league's formats, built byte by byte, through the replay (the host loop
+// on a log source).
 #include "rd/log/log_reader.hpp"
-#include "rd/perception/replay.hpp"
+#include "rd/loop/log_source.hpp"
+#include "rd/loop/run.hpp"
 #include "ssl_samples.hpp"
 
 // Last: CppUTest redefines new for leak detection.
@@ -11,14 +13,18 @@ using namespace rd::testkit;
 
 namespace {
 
-Result<perception::ReplaySummary, log::LogError> replay_bytes(const std::vector<std::uint8_t>& bytes,
-                                                              perception::Pipeline& pipeline,
-                                                              std::optional<world::Snapshot>* last = nullptr) {
+loop::LogSourceStats replay_bytes(const std::vector<std::uint8_t>& bytes, perception::Pipeline& pipeline,
+                                  std::optional<world::Snapshot>* last = nullptr) {
     auto reader = log::LogReader::open(std::make_unique<log::MemorySource>(bytes));
     CHECK(reader.ok());
-    perception::ReplayHooks hooks;
+    loop::ManualClock clock;
+    loop::LogSource source(reader.value(), &clock);
+    loop::LoopHooks hooks;
     if (last != nullptr) hooks.on_snapshot = [last](const world::Snapshot& s) { *last = s; };
-    return perception::replay(reader.value(), pipeline, hooks);
+    loop::HostLoop host_loop({pipeline, clock}, {}, hooks);
+    const auto r = loop::run(source, host_loop);
+    CHECK(r.ok() == !source.stats().stop.has_value());
+    return source.stats();
 }
 
 }  // namespace
@@ -36,7 +42,7 @@ TEST(ReplayWire, Type2RecordsUseTheLegacyGeometry) {
     perception::Pipeline pipeline;
     std::optional<world::Snapshot> last;
     const auto summary = replay_bytes(log.bytes(), pipeline, &last);
-    CHECK(summary.ok());
+    CHECK_FALSE(summary.stop.has_value());
     CHECK(last.has_value());
     DOUBLES_EQUAL(6.05, last->field.length_m, 1e-9);  // not line_width's 10 mm
     DOUBLES_EQUAL(4.05, last->field.width_m, 1e-9);
@@ -53,10 +59,9 @@ TEST(ReplayWire, TruncatedLogReplaysWhatItHolds) {
     bytes.resize(bytes.size() - 7);  // cut inside the last record's payload
     perception::Pipeline pipeline;
     const auto summary = replay_bytes(bytes, pipeline);
-    CHECK(summary.ok());
-    LONGS_EQUAL(9, summary.value().records);
-    CHECK(summary.value().stop->error == log::LogError::Truncated);
-    STRCMP_CONTAINS("the record at byte", summary.value().stop->message.c_str());
+    LONGS_EQUAL(9, summary.records);
+    CHECK(summary.stop->error == log::LogError::Truncated);
+    STRCMP_CONTAINS("the record at byte", summary.stop->message.c_str());
 }
 
 // Type 1: "unknown, guess by parsing".
@@ -69,11 +74,11 @@ TEST(ReplayWire, Type1RecordsAreGuessedByParsing) {
     perception::Pipeline pipeline;
     std::optional<world::Snapshot> last;
     const auto summary = replay_bytes(log.bytes(), pipeline, &last);
-    LONGS_EQUAL(3, summary.value().guessed);
-    LONGS_EQUAL(2, summary.value().vision);
-    LONGS_EQUAL(1, summary.value().vision_legacy);
-    LONGS_EQUAL(1, summary.value().referee);
-    LONGS_EQUAL(1, summary.value().skipped);
+    LONGS_EQUAL(3, summary.guessed);
+    LONGS_EQUAL(2, summary.vision);
+    LONGS_EQUAL(1, summary.vision_legacy);
+    LONGS_EQUAL(1, summary.referee);
+    LONGS_EQUAL(1, summary.skipped);
     DOUBLES_EQUAL(6.05, last->field.length_m, 1e-9);
 }
 
