@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 
+#include "app/wire_types.hpp"
 #include "rd/codec/robot_faults.hpp"
 
 namespace rd::fw {
@@ -71,7 +72,7 @@ void Robot::run_link(hal::Micros now_us) {
         motion_.set_target({command.vx_mps, command.vy_mps, command.omega_radps});
         if (command.dribbler_radps != 0.0f) stop_bench_dribble();  // the command wins
         if (!bench_dribble_) dribbler_.set_target(command.dribbler_radps);
-        kicker_.command(command, now_us);
+        kicker_.command(kicker_command(command), now_us);
     }
     if (link_.has_request()) {  // rare: keep the common tick free of the request copy
         HostRequest request{};
@@ -100,9 +101,9 @@ void Robot::handle(const HostRequest& request, hal::Micros now_us) {
     switch (request.kind) {
         case HostRequestKind::BenchKick:
             if (request.kick.mode == codec::BenchKickMode::ByPulseWidth) {
-                kicker_.bench_kick_pulse(request.kick.kind, to_micros(request.kick.pulse_width_s));
+                kicker_.bench_kick_pulse(from_wire(request.kick.kind), to_micros(request.kick.pulse_width_s));
             } else {
-                kicker_.bench_kick_speed(request.kick.kind, request.kick.speed_mps);
+                kicker_.bench_kick_speed(from_wire(request.kick.kind), request.kick.speed_mps);
             }
             break;
         case HostRequestKind::BenchDribble: start_bench_dribble(request.dribble, now_us); break;
@@ -293,7 +294,7 @@ codec::Telemetry Robot::telemetry() const {
     t.capacitor_V = kicker_.status().capacitor_V;
     t.ir_pairs_blocked = ball_sense_.status().blocked_mask;
     t.ball_detected = ball_sense_.status().ball_detected;
-    t.kicker_state = kicker_.status().state;
+    t.kicker_state = to_wire(kicker_.status().state);
     t.wheel_speed_radps = motion_.status().wheel_speed_radps;
     t.faults = faults();
     return t;  // team, robot, sequences and link quality are filled in by the link

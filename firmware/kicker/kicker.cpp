@@ -56,13 +56,13 @@ bool Kicker::reconfigure(const KickerConfig& config) {
     return true;
 }
 
-void Kicker::bench_kick_speed(codec::KickKind kind, float speed_mps) {
-    if (kind != codec::KickKind::Straight && kind != codec::KickKind::Chip) return;
+void Kicker::bench_kick_speed(KickKind kind, float speed_mps) {
+    if (kind != KickKind::Straight && kind != KickKind::Chip) return;
     now_request_ = {kind, speed_mps, true, false, 0};
 }
 
-void Kicker::bench_kick_pulse(codec::KickKind kind, std::uint32_t pulse_us) {
-    if (kind != codec::KickKind::Straight && kind != codec::KickKind::Chip) return;
+void Kicker::bench_kick_pulse(KickKind kind, std::uint32_t pulse_us) {
+    if (kind != KickKind::Straight && kind != KickKind::Chip) return;
     now_request_ = {kind, 0.0f, true, true, pulse_us};
 }
 
@@ -70,16 +70,16 @@ void Kicker::set_target_voltage(float volts) {
     status_.target_V = std::clamp(volts, config_.min_target_V, config_.max_target_V);
 }
 
-void Kicker::command(const codec::RobotCommand& command, hal::Micros now_us) {
+void Kicker::command(const KickerCommand& command, hal::Micros now_us) {
     charge_enable_ = command.charge_enable;
     discharge_ = command.discharge;
-    const auto kind = command.kick.kind;
-    if (kind != codec::KickKind::Straight && kind != codec::KickKind::Chip) return;
-    if (command.kick.trigger == codec::KickTrigger::Now) {
-        now_request_ = {kind, command.kick.speed_mps, false, false, 0};
+    const auto kind = command.kind;
+    if (kind != KickKind::Straight && kind != KickKind::Chip) return;
+    if (command.trigger == KickTrigger::Now) {
+        now_request_ = {kind, command.speed_mps, false, false, 0};
     } else {
-        arm_request_ = {kind, command.kick.speed_mps, false, false, 0};
-        const float timeout_us = std::clamp(command.kick.arm_timeout_s, 0.0f, 10.0f) * 1e6f;
+        arm_request_ = {kind, command.speed_mps, false, false, 0};
+        const float timeout_us = std::clamp(command.arm_timeout_s, 0.0f, 10.0f) * 1e6f;
         arm_until_us_ = static_cast<hal::Micros>(now_us + static_cast<hal::Micros>(timeout_us));
     }
 }
@@ -102,7 +102,7 @@ KickerConditions Kicker::conditions(hal::Micros now_us, bool ball_sensed, bool p
     const bool charge = charge_enable_ && link_ok_;
     const bool discharge_wanted = discharge_ || !link_ok_;
     const bool enough = v >= config_.min_kick_fraction * status_.target_V;
-    const bool arm_active = arm_request_.kind != codec::KickKind::None && hal::is_before(now_us, arm_until_us_);
+    const bool arm_active = arm_request_.kind != KickKind::None && hal::is_before(now_us, arm_until_us_);
     KickerConditions c = 0;
     const auto set = [&c](KickerCondition k, bool on) {
         if (on) c = static_cast<KickerConditions>(c | condition_bit(k));
@@ -117,7 +117,7 @@ KickerConditions Kicker::conditions(hal::Micros now_us, bool ball_sensed, bool p
     set(KickerCondition::DischargeWanted, discharge_wanted);
     set(KickerCondition::Discharged, !discharge_wanted && v <= config_.safe_V);
     set(KickerCondition::CooldownDone, timed_out(now_us, state_since_us_, config_.cooldown_ms));
-    set(KickerCondition::KickNow, now_request_.kind != codec::KickKind::None && enough && link_ok_);
+    set(KickerCondition::KickNow, now_request_.kind != KickKind::None && enough && link_ok_);
     set(KickerCondition::ArmRequested, arm_active && link_ok_);
     set(KickerCondition::BallSensedAndCharged, ball_sensed && enough);
     set(KickerCondition::ArmExpired, !arm_active);
@@ -170,7 +170,7 @@ void Kicker::enter(KickerState next, hal::Micros now_us) {
 }
 
 void Kicker::fire(const KickRequest& kick) {
-    const bool chip = kick.kind == codec::KickKind::Chip;
+    const bool chip = kick.kind == KickKind::Chip;
     const auto width = kick.fixed_pulse ? std::clamp(kick.pulse_us, config_.min_pulse_us, config_.max_pulse_us)
                                         : kick_pulse_us(chip ? config_.chip : config_.straight, kick.speed_mps,
                                                         config_.min_pulse_us, config_.max_pulse_us);
@@ -218,7 +218,7 @@ void Kicker::step(hal::Micros now_us, bool ball_sensed) {
     const KickerState next = find_transition(status_.state, conditions(now_us, ball_sensed, pulse_active));
     if (next != status_.state) enter(next, now_us);
     // An immediate request is answered in the step it arrives: fired above, or refused.
-    if (now_request_.kind != codec::KickKind::None) {
+    if (now_request_.kind != KickKind::None) {
         ++status_.refused_kicks;
         if (now_request_.bench) ++status_.bench_refused;
         now_request_ = {};

@@ -19,12 +19,25 @@
 
 #include "config/kicker_config.hpp"
 #include "kicker/kicker_table.hpp"
-#include "rd/codec/command_frame.hpp"
 #include "rd/hal/analog.hpp"
 #include "rd/hal/clock.hpp"
 #include "rd/hal/kicker_io.hpp"
 
 namespace rd::fw {
+
+enum class KickKind : std::uint8_t { None = 0, Straight, Chip };
+enum class KickTrigger : std::uint8_t { Now = 0, WhenBallSensed };
+
+// What the host asks of the kicker, from one accepted command (the robot translates
+// the wire's command into it, app/wire_types.hpp).
+struct KickerCommand {
+    bool charge_enable = false;
+    bool discharge = false;  // dump the capacitor safely
+    KickKind kind = KickKind::None;
+    KickTrigger trigger = KickTrigger::Now;
+    float speed_mps = 0.0f;
+    float arm_timeout_s = 0.25f;  // WhenBallSensed only
+};
 
 struct KickerStatus {
     KickerState state = KickerState::Idle;
@@ -60,8 +73,8 @@ class Kicker {
     // configure() it keeps the state, the counters and any latched fault. False (and
     // the old configuration kept) if refused.
     [[nodiscard]] bool reconfigure(const KickerConfig& config);
-    // Takes the charge, discharge and kick fields of one accepted command.
-    void command(const codec::RobotCommand& command, hal::Micros now_us);
+    // One accepted command's charge, discharge and kick.
+    void command(const KickerCommand& command, hal::Micros now_us);
     // Without the link, pending kick requests are dropped (disarmed) and the capacitor
     // is discharged (the failsafe rule, link/failsafe.hpp).
     void set_link_ok(bool ok);
@@ -74,8 +87,8 @@ class Kicker {
     // kicking or cooling down, no fault, link up), else refused and counted.
     // By speed: the calibrated width. By pulse: exactly pulse_us, clamped to
     // [min_pulse_us, max_pulse_us]. A kind other than Straight or Chip is ignored.
-    void bench_kick_speed(codec::KickKind kind, float speed_mps);
-    void bench_kick_pulse(codec::KickKind kind, std::uint32_t pulse_us);
+    void bench_kick_speed(KickKind kind, float speed_mps);
+    void bench_kick_pulse(KickKind kind, std::uint32_t pulse_us);
     // Clamped to [min_target_V, max_target_V].
     void set_target_voltage(float volts);
     void step(hal::Micros now_us, bool ball_sensed);
@@ -84,7 +97,7 @@ class Kicker {
 
    private:
     struct KickRequest {
-        codec::KickKind kind = codec::KickKind::None;
+        KickKind kind = KickKind::None;
         float speed_mps = 0.0f;
         bool bench = false;
         bool fixed_pulse = false;  // pulse_us as given, not from the calibration

@@ -6,11 +6,20 @@
 #include <array>
 #include <cstdint>
 
-#include "rd/codec/telemetry_frame.hpp"
-
 namespace rd::fw {
 
-using codec::KickerState;
+// The kicker's own states (the robot maps them to the telemetry's, app/wire_types.hpp).
+enum class KickerState : std::uint8_t {
+    Idle = 0,  // not charging
+    Charging,
+    Ready,    // at target voltage, holding with hysteresis
+    Armed,    // waiting for the ball to fire
+    Kicking,  // solenoid pulse in progress
+    Cooldown,
+    Discharging,
+    Fault,
+};
+inline constexpr std::uint8_t kKickerStateCount = 8;
 
 // Facts about one step, computed from inputs and configuration (see Kicker::conditions).
 enum class KickerCondition : std::uint8_t {
@@ -39,7 +48,7 @@ static_assert(static_cast<unsigned>(KickerCondition::Count) <= 16);
 }
 
 using KickerStateSet = std::uint8_t;  // bit per KickerState
-static_assert(codec::kKickerStateCount <= 8);
+static_assert(kKickerStateCount <= 8);
 
 [[nodiscard]] constexpr KickerStateSet state_bit(KickerState s) {
     return static_cast<KickerStateSet>(1u << static_cast<unsigned>(s));

@@ -21,6 +21,7 @@ add_executable(firmware_tests
     app/robot_bench_test.cpp
     app/robot_param_store_test.cpp
     app/robot_flash_test.cpp
+    app/wire_types_test.cpp
     boot/boot_loader_test.cpp
     boot/image_updater_test.cpp
 )
@@ -30,7 +31,7 @@ rd_target_defaults(firmware_tests)
 rd_add_cpputest(firmware_tests GROUPS
     PidController Encoder Timing Kinematics MotionController Dribbler BallSense
     KickerTable Kicker KickerProperty Link LinkHostFrames LinkModemHandshake ParamTable ParamBlock ParamJournal Robot RobotParams
-    RobotBench RobotParamStore BootLoader ImageUpdater RobotFlash RobotStart)
+    RobotBench RobotParamStore BootLoader ImageUpdater RobotFlash RobotStart WireTypes)
 if(RD_SANITIZE)
     # The firmware is built without RTTI by design; UBSan's vptr check needs the
     # typeinfo of every polymorphic class it sees, so it cannot apply to these tests.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/wire_types.hpp"
 #include "rd/codec/bench_frames.hpp"
 #include "scenario.hpp"
 
@@ -37,7 +38,8 @@ void trace(const rd::sim::Scenario& s) {
     std::snprintf(line, sizeof line, "t=%lums vx_set=%dmm/s vx_meas=%dmm/s cap=%dV kicker=%s link=%s\n",
                   static_cast<unsigned long>(s.clock.now_us_const() / 1000u),
                   static_cast<int>(m.setpoint.vx_mps * 1000.0f), static_cast<int>(m.measured.vx_mps * 1000.0f),
-                  static_cast<int>(s.kicker_hw.capacitor_V), rd::codec::to_string(s.robot.kicker().status().state),
+                  static_cast<int>(s.kicker_hw.capacitor_V),
+                  rd::codec::to_string(rd::fw::to_wire(s.robot.kicker().status().state)),
                   rd::fw::to_string(s.robot.link().status().state));
     rd::sim::record(line);
 }
@@ -66,7 +68,7 @@ int main() {
     check(std::fabs(motion.measured.vy_mps) < 0.03f, "no sideways drift");
     check(std::fabs(s.robot.dribbler().status().speed_radps - 300.0f) < 10.0f, "dribbler at 300 rad/s");
     check(s.kicker_hw.capacitor_V > 195.0f && s.kicker_hw.capacitor_V <= 200.5f, "capacitor charged to 200 V");
-    check(s.robot.kicker().status().state == rd::codec::KickerState::Ready, "kicker ready");
+    check(s.robot.kicker().status().state == rd::fw::KickerState::Ready, "kicker ready");
 
     rd::codec::RobotCommand arm = drive;
     arm.kick = {rd::codec::KickKind::Straight, 6.0f, rd::codec::KickTrigger::WhenBallSensed, 1.0f};
@@ -146,7 +148,7 @@ int main() {
     const auto zero_ms = (zero_us - last_command_us) / 1000u;
     check(lost_ms == 250, "link lost 250 ms after the last command");
     check(zero_ms >= 499 && zero_ms <= 501, "wheels commanded to zero 250 ms later (1 m/s at 4 m/s^2)");
-    check(s.robot.kicker().status().state == rd::codec::KickerState::Discharging, "kicker discharging");
+    check(s.robot.kicker().status().state == rd::fw::KickerState::Discharging, "kicker discharging");
     check(s.kicker_hw.capacitor_V < 30.0f, "capacitor discharged");
     check(s.kicker_hw.charge_during_pulse == 0, "never charging during a pulse");
     check(s.watchdog.feeds == ticks + 2, "watchdog fed every tick (and around the start-up's parameter load)");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/wire_types.hpp"
 #include "rd/codec/firmware_image.hpp"
 #include "rd/codec/robot_faults.hpp"
 
@@ -231,7 +232,7 @@ class Desk {
         say("t=%.3f robot %d: v %.2f %.2f m/s %.2f rad/s, capacitor %.0f V %s, battery %.1f V, link %.2f, commands %u, "
             "telemetry %u\n",
             seconds(), r.config().robot_id, v.vx_mps, v.vy_mps, v.omega_radps, r.kicker().capacitor_V(),
-            codec::to_string(r.firmware().kicker().status().state), r.battery().voltage(), link.quality,
+            codec::to_string(fw::to_wire(r.firmware().kicker().status().state)), r.battery().voltage(), link.quality,
             link.counters.accepted, link.counters.telemetry_sent);
     }
 

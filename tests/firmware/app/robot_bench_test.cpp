@@ -5,9 +5,9 @@
 #include "rd/codec/robot_faults.hpp"
 #include "support/robot_rig.hpp"
 
-using rd::codec::KickerState;
 using rd::codec::KickKind;
 using rd::codec::ParamStatus;
+using rd::fw::KickerState;
 using rd::fw::RobotConfig;
 using rd::hal::AnalogChannel;
 namespace t = rd::fw::test;

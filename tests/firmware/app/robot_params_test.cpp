@@ -102,11 +102,11 @@ TEST(RobotParams, PersistedChangesAreCountedForTheStore) {
 TEST(RobotParams, AKickerWriteNeverClearsALatchedFault) {
     rig.analog.set(rd::hal::AnalogChannel::Capacitor_V, 215.0f);  // over-voltage
     for (int i = 0; i < 3; ++i) CHECK(rig.tick());
-    CHECK(rig.robot.kicker().status().state == rd::codec::KickerState::Fault);
+    CHECK(rig.robot.kicker().status().state == rd::fw::KickerState::Fault);
     CHECK(rig.robot.write_param(0x0201, 300.0f).status == ParamStatus::Ok);
     CHECK(rig.robot.write_param(0x0200, 150.0f).status == ParamStatus::Ok);
     CHECK(rig.tick());
-    CHECK(rig.robot.kicker().status().state == rd::codec::KickerState::Fault);
+    CHECK(rig.robot.kicker().status().state == rd::fw::KickerState::Fault);
     CHECK(rig.robot.kicker().status().faults & rd::codec::fault_bit(rd::codec::RobotFault::OverVoltage));
     CHECK_FALSE(rig.booster.enabled_);
 }

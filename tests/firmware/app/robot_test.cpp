@@ -49,7 +49,7 @@ TEST(Robot, FailsafeStopsWheelsDribblerAndKickerAfterTheTimeout) {
     }
     CHECK(rig.robot.link().ok());
     DOUBLES_EQUAL(2.0, rig.robot.motion().status().setpoint.vx_mps, 1e-4);
-    CHECK(rig.robot.kicker().status().state == rd::codec::KickerState::Ready);
+    CHECK(rig.robot.kicker().status().state == rd::fw::KickerState::Ready);
 
     rd::hal::Micros lost_us = 0;
     rd::hal::Micros zero_us = 0;
@@ -73,7 +73,7 @@ TEST(Robot, FailsafeStopsWheelsDribblerAndKickerAfterTheTimeout) {
                 static_cast<unsigned>(to_lost_ms), static_cast<unsigned>(to_zero_ms));
     LONGS_EQUAL(250, to_lost_ms);
     CHECK(to_zero_ms >= 749 && to_zero_ms <= 751);  // 250 ms + 2 m/s at 4 m/s²
-    CHECK(rig.robot.kicker().status().state == rd::codec::KickerState::Discharging);
+    CHECK(rig.robot.kicker().status().state == rd::fw::KickerState::Discharging);
     CHECK(rig.robot.faults() & fault_bit(RobotFault::LinkLost));
     CHECK_FALSE(rig.booster.enabled_);
 }
@@ -127,11 +127,11 @@ TEST(Robot, KickWhenBallSensedEndToEnd) {
     c.kick = {rd::codec::KickKind::Straight, 6.0f, rd::codec::KickTrigger::WhenBallSensed, 1.0f};
     rig.send(c, 2);
     for (int i = 0; i < 50; ++i) CHECK(rig.tick());
-    CHECK(rig.robot.kicker().status().state == rd::codec::KickerState::Armed);
+    CHECK(rig.robot.kicker().status().state == rd::fw::KickerState::Armed);
     rig.ir.blocked_[1] = true;
     for (int i = 0; i < 10; ++i) CHECK(rig.tick());
     LONGS_EQUAL(1, rig.solenoids.pulses_);
-    CHECK(rig.robot.kicker().status().state == rd::codec::KickerState::Kicking);
+    CHECK(rig.robot.kicker().status().state == rd::fw::KickerState::Kicking);
 }
 
 TEST(Robot, BadModuleConfigurationLeavesTheRobotInert) {

@@ -12,11 +12,11 @@
 
 #include "kicker/kicker.hpp"
 
-using rd::codec::KickKind;
-using rd::codec::KickTrigger;
 using rd::fw::Kicker;
 using rd::fw::KickerConfig;
 using rd::fw::KickerState;
+using rd::fw::KickKind;
+using rd::fw::KickTrigger;
 
 namespace {
 
@@ -87,7 +87,7 @@ TEST(KickerProperty, VoltageBoundAndNoChargeWhileKickingHoldUnderRandomCommands)
         int hot_ms = 0;
         int dead_ms = 0;
         bool ball = false;
-        rd::codec::RobotCommand command{};
+        rd::fw::KickerCommand command{};
         std::uint32_t kicks_before = 0;
 
         for (int t = 0; t < kStepsPerSequence; ++t) {
@@ -96,10 +96,10 @@ TEST(KickerProperty, VoltageBoundAndNoChargeWhileKickingHoldUnderRandomCommands)
                 command.charge_enable = unit(rng) < 0.85f;
                 command.discharge = unit(rng) < 0.02f;
                 const float k = unit(rng);
-                command.kick.kind = k < 0.03f ? KickKind::Straight : k < 0.045f ? KickKind::Chip : KickKind::None;
-                command.kick.trigger = unit(rng) < 0.5f ? KickTrigger::Now : KickTrigger::WhenBallSensed;
-                command.kick.speed_mps = unit(rng) * 15.0f;
-                command.kick.arm_timeout_s = 0.25f + unit(rng) * 1.75f;
+                command.kind = k < 0.03f ? KickKind::Straight : k < 0.045f ? KickKind::Chip : KickKind::None;
+                command.trigger = unit(rng) < 0.5f ? KickTrigger::Now : KickTrigger::WhenBallSensed;
+                command.speed_mps = unit(rng) * 15.0f;
+                command.arm_timeout_s = 0.25f + unit(rng) * 1.75f;
                 if (unit(rng) < 0.001f) kicker.set_target_voltage(unit(rng) * 300.0f);
                 if (link_down_ms == 0 && unit(rng) < 0.01f) link_down_ms = static_cast<int>(unit(rng) * 800.0f);
                 if (hot_ms == 0 && unit(rng) < 0.002f) hot_ms = 200;
@@ -136,7 +136,7 @@ TEST(KickerProperty, VoltageBoundAndNoChargeWhileKickingHoldUnderRandomCommands)
         LONGS_EQUAL(0, plant.violations);
     }
     // The random sequences must actually reach every state, or the property says little.
-    LONGS_EQUAL((1u << rd::codec::kKickerStateCount) - 1u, visited);
+    LONGS_EQUAL((1u << rd::fw::kKickerStateCount) - 1u, visited);
     CHECK(kicks > 100);
     CHECK(highest_V > 195.0f);
     std::printf("\nKickerProperty: %d sequences, %lu steps, %lu kicks, highest %.2f V\n", kSequences, steps, kicks,

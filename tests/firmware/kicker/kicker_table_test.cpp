@@ -21,7 +21,7 @@ KickerConditions when(std::initializer_list<KickerCondition> conditions) {
 TEST_GROUP(KickerTable){};
 
 TEST(KickerTable, NothingHoldsNothingChanges) {
-    for (std::uint8_t s = 0; s < rd::codec::kKickerStateCount; ++s) {
+    for (std::uint8_t s = 0; s < rd::fw::kKickerStateCount; ++s) {
         const auto state = static_cast<KickerState>(s);
         CHECK(find_transition(state, 0) == state);
     }
@@ -29,7 +29,7 @@ TEST(KickerTable, NothingHoldsNothingChanges) {
 
 TEST(KickerTable, FaultWinsFromEveryOtherState) {
     const auto all = static_cast<KickerConditions>(0xFFFF & ~condition_bit(KickerCondition::FaultCleared));
-    for (std::uint8_t s = 0; s < rd::codec::kKickerStateCount; ++s) {
+    for (std::uint8_t s = 0; s < rd::fw::kKickerStateCount; ++s) {
         CHECK(find_transition(static_cast<KickerState>(s), all) == KickerState::Fault);
     }
 }

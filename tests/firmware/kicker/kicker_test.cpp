@@ -7,13 +7,13 @@
 #include "rd/hal/doubles/fake_kicker_io.hpp"
 
 using rd::codec::fault_bit;
-using rd::codec::KickKind;
-using rd::codec::KickTrigger;
-using rd::codec::RobotCommand;
 using rd::codec::RobotFault;
 using rd::fw::Kicker;
+using rd::fw::KickerCommand;
 using rd::fw::KickerConfig;
 using rd::fw::KickerState;
+using rd::fw::KickKind;
+using rd::fw::KickTrigger;
 using rd::hal::AnalogChannel;
 
 TEST_GROUP(Kicker) {
@@ -38,10 +38,7 @@ TEST_GROUP(Kicker) {
     }
     void send(bool charge, KickKind kind = KickKind::None, float speed = 0.0f, KickTrigger trigger = KickTrigger::Now,
               bool discharge = false) {
-        RobotCommand c{};
-        c.charge_enable = charge;
-        c.discharge = discharge;
-        c.kick = {kind, speed, trigger, 0.5f};
+        const KickerCommand c{charge, discharge, kind, trigger, speed, 0.5f};
         kicker.command(c, now);
     }
     KickerState state() const { return kicker.status().state; }
