@@ -8,7 +8,10 @@ add_library(rd_firmware STATIC
     boot/image_updater.cpp
     dribbler/dribbler.cpp
     kicker/kicker.cpp
+    link/byte_intake.cpp
+    link/host_requests.cpp
     link/link.cpp
+    link/reply_channel.cpp
     motion/kinematics.cpp
     motion/motion_controller.cpp
     params/param_block.cpp

@@ -16,9 +16,12 @@
 //     leave a robot driving, and a robot being flashed rests braked and discharged.
 //
 // The link state as a table: NoLink -> Active on a valid frame, Active -> Lost on the
-// timeout, Lost -> Active on a valid frame.
+// timeout, Lost -> Active on a valid frame; LinkFailsafe keeps the time.
 #include <array>
 #include <cstdint>
+
+#include "control/timing.hpp"
+#include "rd/hal/clock.hpp"
 
 namespace rd::fw {
 
@@ -45,5 +48,42 @@ inline constexpr std::array<LinkTransition, 3> kLinkTable{{
 }
 
 [[nodiscard]] const char* to_string(LinkState state);
+
+// The failsafe's timing: when the last valid frame and the last command came.
+class LinkFailsafe {
+   public:
+    void reset() { *this = {}; }
+    // A valid frame for our robot, of a kind the rule counts; returns the new state.
+    LinkState valid_frame(hal::Micros now_us) {
+        last_valid_us_ = now_us;
+        state_ = find_link_transition(state_, LinkEvent::ValidFrame);
+        return state_;
+    }
+    // An accepted command frame (a valid frame too: valid_frame() as well).
+    void command(hal::Micros now_us) {
+        commanded_ = true;
+        last_command_us_ = now_us;
+    }
+    // Not commanded until the next command (a new identity).
+    void forget_commands() { commanded_ = false; }
+    // Both timeouts; returns the new state.
+    LinkState step(hal::Micros now_us, std::uint32_t timeout_ms) {
+        if (commanded_ && timed_out(now_us, last_command_us_, timeout_ms)) commanded_ = false;
+        if (state_ == LinkState::Active && timed_out(now_us, last_valid_us_, timeout_ms)) {
+            state_ = find_link_transition(state_, LinkEvent::Timeout);
+        }
+        return state_;
+    }
+
+    [[nodiscard]] LinkState state() const { return state_; }
+    [[nodiscard]] bool ok() const { return state_ == LinkState::Active; }
+    [[nodiscard]] bool commanded() const { return commanded_; }
+
+   private:
+    LinkState state_ = LinkState::NoLink;
+    bool commanded_ = false;
+    hal::Micros last_valid_us_ = 0;
+    hal::Micros last_command_us_ = 0;
+};
 
 }  // namespace rd::fw
