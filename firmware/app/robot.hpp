@@ -4,7 +4,7 @@
 // status to another (link -> motion/dribbler/kicker, ballsense -> kicker, all ->
 // telemetry), and the only place that applies the failsafe rule (link/failsafe.hpp).
 //
-// Bench and parameter requests from the host (see link.hpp) are acted on here:
+// Bench and parameter requests from the host (link/host_requests.hpp) are acted on here:
 //   - BenchKick fires one kick through the kicker's own rules (bench_kick_*): by speed
 //     through the robot's calibration, or by pulse width clamped to the pulse bounds.
 //   - BenchDribble runs the roller at the given speed (clamped to the dribbler's
