@@ -8,10 +8,13 @@
 
 namespace rd::fw {
 
-// True once at least timeout_ms has passed since since_us (so a timeout of 0 has
+// True once at least timeout_us has passed since since_us (so a timeout of 0 has
 // always passed).
+[[nodiscard]] constexpr bool timed_out_us(hal::Micros now_us, hal::Micros since_us, std::uint32_t timeout_us) {
+    return hal::elapsed_us(now_us, since_us) >= timeout_us;
+}
 [[nodiscard]] constexpr bool timed_out(hal::Micros now_us, hal::Micros since_us, std::uint32_t timeout_ms) {
-    return hal::elapsed_us(now_us, since_us) >= timeout_ms * 1000u;
+    return timed_out_us(now_us, since_us, timeout_ms * 1000u);
 }
 
 // A condition sampled every step, and since when it has held: a stall, a receiver at

@@ -3,6 +3,8 @@
 #include <array>
 #include <cstddef>
 
+#include "control/timing.hpp"
+
 namespace rd::fw {
 namespace {
 
@@ -19,7 +21,7 @@ void ByteIntake::step(hal::Micros now_us, const codec::ModemConfig& modem, codec
         last_byte_us_ = now_us;
         receiver_.push(std::span<const std::uint8_t>(chunk).first(n), sink);
     }
-    if (receiver_.in_packet() && hal::elapsed_us(now_us, last_byte_us_) >= codec::line_idle_us(modem)) {
+    if (receiver_.in_packet() && timed_out_us(now_us, last_byte_us_, codec::line_idle_us(modem))) {
         receiver_.line_idle(sink);
     }
 }

@@ -14,6 +14,11 @@ TEST(Timing, TimedOutAtExactlyTheTimeoutNotBefore) {
     CHECK(timed_out(7u, 7u, 0));  // a zero timeout has always passed
 }
 
+TEST(Timing, TimedOutInMicroseconds) {
+    CHECK_FALSE(rd::fw::timed_out_us(1'000'259u, 1'000'000u, 260));
+    CHECK(rd::fw::timed_out_us(1'000'260u, 1'000'000u, 260));
+}
+
 TEST(Timing, TimedOutAcrossTheClockWrap) {
     const rd::hal::Micros since = 0xFFFF'FF00u;      // 256 us before the wrap
     CHECK_FALSE(timed_out(0x0000'0100u, since, 1));  // 512 us later
