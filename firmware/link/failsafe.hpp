@@ -2,9 +2,9 @@
 // The failsafe rule. This is the one place it is stated; the link (which keeps the
 // time), the robot (which applies it, Robot::run_link) and the modules refer here.
 //
-//   - The link is ok (Link::ok(), state Active) while valid frames for our robot keep
-//     coming: command, bench or parameter frames, all the host talking to us, within
-//     failsafe_timeout_ms of each other. Flash frames do not count.
+//   - The link is ok (Link::ok(), state Active) while the last valid frame for our
+//     robot came less than failsafe_timeout_ms ago: a command, bench or parameter
+//     frame, all the host talking to us. Flash frames do not count.
 //   - Link not ok (NoLink since start-up, or Lost): the wheels brake at the bounded
 //     deceleration, the dribbler stops (a bench dribble too), and the kicker drops
 //     every kick request and discharges.
