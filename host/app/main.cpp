@@ -3,10 +3,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "link_demo.hpp"
 #include "perception_cmds.hpp"
 #include "plan_cmd.hpp"
 #include "playbook_cmds.hpp"
+#include "radio_cmds.hpp"
 #include "rd/config/load.hpp"
 #include "robot_cmd.hpp"
 
@@ -32,27 +32,8 @@ int main(int argc, char** argv) {
                    "Host configuration file (TOML; host/config/rd.toml documents every key). Default: built-in values");
     app.fallthrough();  // --config may come after the subcommand too
 
-    rd::app::LinkDemoOptions link;
-    CLI::App* demo =
-        app.add_subcommand("link-demo", "Run the radio link (codec + Futaba framing) over simulated modems");
-    demo->add_option("--frames", link.frames, "Command frames to send")->check(CLI::PositiveNumber);
-    demo->add_option("--robots", link.robots, "Robots per command frame")->check(CLI::Range(0, 8));
-    demo->add_option("--rate", link.rate_hz, "Command rate in Hz")->check(CLI::PositiveNumber);
-    demo->add_option("--byte-error", link.byte_error_probability, "Probability that a byte on air is corrupted")
-        ->check(CLI::Range(0.0, 1.0));
-    demo->add_option("--loss", link.packet_loss_probability, "Probability that a packet is lost")
-        ->check(CLI::Range(0.0, 1.0));
-    demo->add_option("--seed", link.seed, "Random seed of the channel");
-    demo->add_option("--baud", link.baud_rate, "Modem UART baud rate")->check(CLI::PositiveNumber);
-    auto* demo_tty =
-        demo->add_option("--tty", link.tty, "Run over a modem's tty instead (e.g. the pty rd robot printed)");
-    demo->add_option("--udp", link.udp, "Run over rd robot --udp's port instead: HOST:PORT")->excludes(demo_tty);
-    demo->add_option("--id", link.ids, "With --tty/--udp: a robot id to command (repeatable; default 0..robots-1)")
-        ->check(CLI::Range(0, 15));
-    demo->add_option("--team", link.team, "The team id in the frames (default: [radio] team_id)")
-        ->check(CLI::Range(0, 255));
-    demo->add_flag("--check", link.check,
-                   "With --tty/--udp: fail unless telemetry shows the capacitor charging and the wheels following");
+    rd::app::RadioCommands radio;
+    rd::app::add_radio_commands(app, radio);
 
     const auto add_team = [](CLI::App* cmd, rd::app::TeamOptions& team) {
         cmd->add_option("--team", team.color, "Our team colour (overrides [team] color)")
@@ -98,6 +79,9 @@ int main(int argc, char** argv) {
                          "(gzip if it ends in .gz; indexed on exit)");
     perceive->add_option("--duration", live.duration_s, "Stop after this many seconds (0: Ctrl-C)")
         ->check(CLI::NonNegativeNumber);
+    perceive->add_option("--radio", live.radio,
+                         "Send the command batches to the robots and take their telemetry: tty:PATH[?baud=N], "
+                         "usb:VID:PID[:SERIAL], udp:HOST:PORT, sim:ID[,ID...] (as rd bench; default: in process)");
     add_team(perceive, live.team);
     add_soccer(perceive, live.soccer);
 
@@ -113,11 +97,9 @@ int main(int argc, char** argv) {
     const auto host = host_config(config_file);
     if (!host) return 1;
     // The radio team id: the configuration's unless --team says otherwise.
-    if (demo->get_option("--team")->count() == 0) link.team = host->radio.team_id;
+    rd::app::default_radio_team(radio, host->radio.team_id);
     if (robot_cmd->get_option("--team")->count() == 0) robot.desk.team = host->radio.team_id;
-    if (*demo)
-        return link.tty.empty() && link.udp.empty() ? rd::app::run_link_demo(link)
-                                                    : rd::app::run_link_demo_on_port(link);
+    if (const int code = rd::app::run_radio_commands(radio); code >= 0) return code;
     if (*replay_cmd) return rd::app::run_replay(replay, *host);
     if (*perceive) return rd::app::run_perceive(live, *host);
     if (*playbook) return rd::app::run_playbook_command(*playbook);

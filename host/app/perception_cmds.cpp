@@ -12,10 +12,13 @@
 #include "rd/log/log_reader.hpp"
 #include "rd/log/log_writer.hpp"
 #include "rd/loop/log_source.hpp"
+#include "rd/loop/queue_source.hpp"
 #include "rd/loop/recorder.hpp"
 #include "rd/loop/run.hpp"
 #include "rd/loop/settings.hpp"
 #include "rd/loop/udp_source.hpp"
+#include "rd/radio/loop_radio.hpp"
+#include "rd/radio/open.hpp"
 #include "rd/world/snapshot_json.hpp"
 #include "rd/world/world_store.hpp"
 
@@ -44,6 +47,19 @@ void print_stats(const perception::PipelineStats& st) {
         "; parts refused {}; detections dropped {}; referee accepted {} refused {} unknown-values {}; snapshots {}\n",
         parts, st.vision.dropped.non_finite + st.vision.dropped.out_of_field + st.vision.dropped.bad_robot_id,
         st.referee_accepted, st.referee_refused, st.referee_unknown_values, st.snapshots);
+}
+
+void print_radio(const radio::LoopRadio& link) {
+    const auto s = link.stats();
+    fmt::print(
+        "radio {}: batches sent {} refused {}; modem delivered {}, no answer {}, no reply {}, replaced {}; "
+        "telemetry {} (dropped {}), other frames {}\n",
+        link.describe(), s.batches_sent, s.batches_refused, s.radio.delivered, s.radio.no_answer, s.radio.no_reply,
+        s.radio.replaced, s.telemetry, s.telemetry_dropped, s.other_frames);
+}
+
+void print_notices(radio::LoopRadio& link) {
+    for (const auto& n : link.take_notices()) fmt::print(stderr, "rd perceive: radio: {}\n", n);
 }
 
 void print_commands(const loop::LoopStats& st, std::string_view controller) {
@@ -222,10 +238,23 @@ int run_perceive(const PerceiveOptions& options, config::HostConfig host) {
     std::signal(SIGINT, on_sigint);
     loop::WallClock clock;
     loop::UdpSource source(vision_rx.value(), referee_rx.value(), clock);
+    // With --radio the batches go to the robots and their telemetry comes back; without,
+    // batches stay in process (the newest few are kept).
+    std::optional<radio::LoopRadio> link;
+    if (!options.radio.empty()) {
+        auto opened = radio::open_radio(options.radio);
+        if (!opened) {
+            fmt::print(stderr, "rd perceive: {}\n", opened.message());
+            return 1;
+        }
+        link.emplace(std::move(opened.value()), clock);
+    }
+    loop::InProcessSink in_process(16);
+    loop::CommandSink& sink = link ? static_cast<loop::CommandSink&>(*link) : in_process;
+    const std::array<loop::PacketSource*, 2> inputs{&source, link ? &link->telemetry() : nullptr};
+    loop::MultiSource sources(std::span<loop::PacketSource* const>(inputs).first(link ? 2 : 1));
     perception::Pipeline pipeline(loop::pipeline_config(host));
     world::WorldStore store;  // where the view will read from
-    // No radio transport yet: batches stay in process (the newest few are kept).
-    loop::InProcessSink sink(16);
     loop::HostLoop host_loop({pipeline, clock, controller.get(), &sink, recorder ? &*recorder : nullptr, &store},
                              loop::loop_config(host));
 
@@ -237,15 +266,21 @@ int run_perceive(const PerceiveOptions& options, config::HostConfig host) {
         const auto now = std::chrono::steady_clock::now();
         if (g_stop != 0) return false;
         if (options.duration_s > 0.0 && now - start >= std::chrono::duration<double>(options.duration_s)) return false;
+        if (link) print_notices(*link);
         if (now >= next_status) {
             print_stats(pipeline.stats());
+            if (link) print_radio(*link);
             if (const auto latest = store.latest()) print_snapshot(*latest);
             next_status += std::chrono::seconds(1);
         }
         return true;
     };
-    const auto outcome = loop::run(source, host_loop, run);
+    const auto outcome = loop::run(sources, host_loop, run);
     print_stats(pipeline.stats());
+    if (link) {
+        print_notices(*link);
+        print_radio(*link);
+    }
     fmt::print("snapshots {}, digest {:016x}\n", host_loop.stats().snapshots, host_loop.stats().snapshot_digest);
     if (controller) print_commands(host_loop.stats(), options.soccer.controller);
     if (!outcome) {

@@ -2,11 +2,13 @@
 
 #include <array>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
+#include "app/wire_types.hpp"
+#include "rd/codec/firmware_image.hpp"
 #include "rd/codec/robot_faults.hpp"
-#include "sim_fleet.hpp"
 
 namespace rd::robot {
 namespace {
@@ -26,41 +28,50 @@ std::string fault_names(std::uint16_t faults) {
     return s;
 }
 
+std::string three_digits(unsigned v) {
+    char text[8];
+    std::snprintf(text, sizeof text, "%03u", v);
+    return text;
+}
+
+constexpr std::uint32_t kDark = 0x10000;  // a faults value no robot reports: the robot is off
+
+const char* dark_reason(const simboard::SimRobot& r) {
+    if (r.off_after_power_cut()) return "power cut";
+    if (r.boot().boot == fw::BootAction::NoImage) return "no bootable image";
+    if (r.boot().boot == fw::BootAction::FlashError) return "the bootloader's flash failed";
+    return "power cut";
+}
+
 // One robot as the desk follows it.
 struct Watched {
     simboard::SimRobot* robot;
-    std::uint16_t faults = 0xFFFF;  // none reported yet
+    std::uint32_t faults = 0xFFFF;  // none reported yet; kDark while off
     Nanos ball_back_ns = 0;
     std::uint32_t dry_pulses = 0;
     std::uint32_t kicks = 0;
+    std::uint32_t restarts = 0;
 };
+
+simboard::AirParams air_of(const DeskOptions& o) {
+    simboard::AirParams a{};
+    a.loss_probability = static_cast<float>(o.loss);
+    a.byte_error_probability = static_cast<float>(o.byte_error);
+    a.seed = o.seed;
+    return a;
+}
 
 class Desk {
    public:
-    Desk(const DeskOptions& o, HostPort& port, std::FILE* out) : o_(o), port_(port), out_(out), fleet_(air(o)) {
-        simboard::ModemParams host{};
-        host.address = o.host_address;
-        host.baud = o.baud;
-        host.retransmissions = static_cast<std::uint8_t>(o.retransmissions);
-        modem_ = &fleet_.add_host_modem(host);
-        for (const int id : o.ids) {
-            simboard::SimRobotConfig c{};
-            c.team_id = static_cast<std::uint8_t>(o.team);
-            c.robot_id = static_cast<std::uint8_t>(id);
-            c.modem.address = static_cast<std::uint16_t>(o.address_base + id);
-            c.modem.baud = o.baud;
-            c.modem.retransmissions = host.retransmissions;
-            c.host_address = o.host_address;
-            c.seed = o.seed * 1000u + static_cast<unsigned>(id);
-            c.drive.floor_friction = static_cast<float>(o.floor_friction);
-            c.battery.open_circuit_V = static_cast<float>(o.battery_V);
-            if (!o.flash_dir.empty()) c.flash_path = flash_path(o.flash_dir, o.team, id);
-            watched_.push_back({&fleet_.add_robot(c)});
-        }
-        for (const auto& f : o.faults) {
-            simboard::apply_fault(f, fleet_.air());
-            for (auto& w : watched_) (void)simboard::apply_fault(f, *w.robot);
-        }
+    Desk(const DeskOptions& o, HostPort& port, std::FILE* out)
+        : o_(o),
+          port_(port),
+          out_(out),
+          world_(o),
+          fleet_(world_.fleet()),
+          modem_(&world_.host_modem()),
+          dte_(&world_.host_port()) {
+        for (simboard::SimRobot* r : world_.robots()) watched_.push_back({r});
         pending_in_.reserve(4096);
         pending_out_.reserve(4096);
     }
@@ -96,14 +107,6 @@ class Desk {
     }
 
    private:
-    static simboard::AirParams air(const DeskOptions& o) {
-        simboard::AirParams a{};
-        a.loss_probability = static_cast<float>(o.loss);
-        a.byte_error_probability = static_cast<float>(o.byte_error);
-        a.seed = o.seed;
-        return a;
-    }
-
     void say(const char* format, auto... args) {
         if (o_.quiet) return;
         std::fprintf(out_, format, args...);
@@ -112,8 +115,9 @@ class Desk {
     double seconds() const { return static_cast<double>(fleet_.now()) * 1e-9; }
 
     void introduce() {
-        say("rd robot: %zu robot%s, team %d, host modem %03u at %u baud, %s%s\n", watched_.size(),
-            watched_.size() == 1 ? "" : "s", o_.team, o_.host_address, o_.baud,
+        say("rd robot: %zu robot%s, team %d, %s at %u baud, %s%s\n", watched_.size(), watched_.size() == 1 ? "" : "s",
+            o_.team, o_.cable ? "a cable to its UART" : ("host modem " + three_digits(o_.host_address)).c_str(),
+            o_.baud,
             o_.speed == 0.0   ? "as fast as possible"
             : o_.speed == 1.0 ? "real time"
                               : "scaled time",
@@ -126,6 +130,14 @@ class Desk {
                 r.config().modem.address, flash.c_str(), simboard::to_string(boot.flash), fw::to_string(boot.params),
                 boot.configured ? "" : ", REFUSED: the robot is inert",
                 r.flash().problem().empty() ? "" : (", " + r.flash().problem()).c_str());
+            char version[12];
+            if (r.powered()) {
+                say("  robot %d: runs image %s for board %s (bootloader: %s)\n", r.config().robot_id,
+                    codec::format_version(boot.image.version, version), codec::board_name(boot.image.board),
+                    fw::to_string(boot.boot));
+            } else {
+                say("  robot %d: off (%s)\n", r.config().robot_id, dark_reason(r));
+            }
             if (boot.config.link.robot_id != r.config().robot_id || boot.config.link.team_id != r.config().team_id)
                 say("  robot %d: its stored parameters make it team %u, robot %u\n", r.config().robot_id,
                     boot.config.link.team_id, boot.config.link.robot_id);
@@ -143,14 +155,15 @@ class Desk {
             pending_in_.assign(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n));
         }
         if (pending_in_.empty()) return;
-        const std::size_t taken = modem_->dte_write(pending_in_, fleet_.now());
+        const std::size_t taken = dte_->dte_write(pending_in_, fleet_.now());
         pending_in_.erase(pending_in_.begin(), pending_in_.begin() + static_cast<std::ptrdiff_t>(taken));
     }
 
     void to_host() {
+        if (port_.take_attached()) pending_out_.clear();
         if (pending_out_.empty()) {
             std::array<std::uint8_t, 1024> buf{};
-            const std::size_t n = modem_->dte_read(buf, fleet_.now());
+            const std::size_t n = dte_->dte_read(buf, fleet_.now());
             pending_out_.assign(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n));
         }
         if (pending_out_.empty()) return;
@@ -183,6 +196,26 @@ class Desk {
                 w.ball_back_ns = 0;
                 r.place_ball(simboard::ball_in_mouth());
             }
+            if (r.restarts() != w.restarts) {
+                w.restarts = r.restarts();
+                say("t=%.3f robot %d: restarted by its firmware (an update)\n", seconds(), id);
+                if (r.powered()) {
+                    char version[12];
+                    say("t=%.3f robot %d: running %s (bootloader: %s)\n", seconds(), id,
+                        codec::format_version(r.boot().image.version, version), fw::to_string(r.boot().boot));
+                }
+            }
+            if (!r.powered()) {
+                if (w.faults != kDark) say("t=%.3f robot %d: off (%s)\n", seconds(), id, dark_reason(r));
+                w.faults = kDark;
+                continue;
+            }
+            if (w.faults == kDark) {
+                char version[12];
+                say("t=%.3f robot %d: on, running %s (bootloader: %s)\n", seconds(), id,
+                    codec::format_version(r.boot().image.version, version), fw::to_string(r.boot().boot));
+                w.faults = 0xFFFF;
+            }
             const std::uint16_t faults = r.firmware().faults();
             if (faults != w.faults) {
                 say("t=%.3f robot %d: faults %s\n", seconds(), id, fault_names(faults).c_str());
@@ -193,12 +226,13 @@ class Desk {
     }
 
     void status(const simboard::SimRobot& r) {
+        if (!r.powered()) return;
         const auto v = r.body_velocity();
         const auto& link = r.firmware().link().status();
         say("t=%.3f robot %d: v %.2f %.2f m/s %.2f rad/s, capacitor %.0f V %s, battery %.1f V, link %.2f, commands %u, "
             "telemetry %u\n",
             seconds(), r.config().robot_id, v.vx_mps, v.vy_mps, v.omega_radps, r.kicker().capacitor_V(),
-            codec::to_string(r.firmware().kicker().status().state), r.battery().voltage(), link.quality,
+            codec::to_string(fw::to_wire(r.firmware().kicker().status().state)), r.battery().voltage(), link.quality,
             link.counters.accepted, link.counters.telemetry_sent);
     }
 
@@ -207,6 +241,10 @@ class Desk {
             behind_ > 0 ? " (fell behind real time at times)" : "");
         for (const auto& w : watched_) {
             const auto& r = *w.robot;
+            if (!r.powered()) {
+                say("  robot %d: off (%s)\n", r.config().robot_id, dark_reason(r));
+                continue;
+            }
             const auto& c = r.firmware().link().status().counters;
             say("  robot %d: %u commands accepted, %u bad CRC, %u telemetry sent, %u kicks, %u discharge pulses, "
                 "%u watchdog resets\n",
@@ -215,6 +253,7 @@ class Desk {
             if (!r.flash().problem().empty())
                 say("  robot %d: flash: %s\n", r.config().robot_id, r.flash().problem().c_str());
         }
+        if (o_.cable) return;  // no host modem
         const auto& m = modem_->stats();
         say("  host modem: %u sends (P1), %u P0, %u N1, %u N3, %u N0, %u ignored while busy, %u packets delivered\n",
             m.commands, m.done, m.no_answer, m.buffer_full, m.command_errors, m.ignored_busy, m.delivered);
@@ -223,8 +262,10 @@ class Desk {
     const DeskOptions& o_;
     HostPort& port_;
     std::FILE* out_;
-    simboard::SimFleet fleet_;
+    DeskWorld world_;
+    simboard::SimFleet& fleet_;
     simboard::FutabaModemModel* modem_ = nullptr;
+    simboard::DtePort* dte_ = nullptr;  // the host modem, or the robot's cable
     std::vector<Watched> watched_;
     std::vector<std::uint8_t> pending_in_;
     std::vector<std::uint8_t> pending_out_;
@@ -232,6 +273,48 @@ class Desk {
 };
 
 }  // namespace
+
+DeskWorld::DeskWorld(const DeskOptions& o) : fleet_(air_of(o)) {
+    simboard::ModemParams host{};
+    host.address = o.host_address;
+    host.baud = o.baud;
+    host.retransmissions = static_cast<std::uint8_t>(o.retransmissions);
+    modem_ = &fleet_.add_host_modem(host);
+    for (const int id : o.ids) {
+        simboard::SimRobotConfig c{};
+        c.team_id = static_cast<std::uint8_t>(o.team);
+        c.robot_id = static_cast<std::uint8_t>(id);
+        c.modem.address = static_cast<std::uint16_t>(o.address_base + id);
+        c.modem.baud = o.baud;
+        c.modem.retransmissions = host.retransmissions;
+        c.host_address = o.host_address;
+        c.seed = o.seed * 1000u + static_cast<unsigned>(id);
+        c.drive.floor_friction = static_cast<float>(o.floor_friction);
+        c.battery.open_circuit_V = static_cast<float>(o.battery_V);
+        c.cable = o.cable;
+        if (!o.flash_dir.empty()) {
+            c.flash_path = flash_path(o.flash_dir, o.team, id);
+            c.image_path = image_path(o.flash_dir, o.team, id);
+        }
+        robots_.push_back(&fleet_.add_robot(c));
+    }
+    for (const auto& f : o.faults) {
+        simboard::apply_fault(f, fleet_.air());
+        for (simboard::SimRobot* r : robots_) (void)simboard::apply_fault(f, *r);
+    }
+    port_ = o.cable && robots_.size() == 1 ? &robots_.front()->cable_end() : static_cast<simboard::DtePort*>(modem_);
+}
+
+simboard::SimRobot* DeskWorld::robot(int id) const {
+    for (simboard::SimRobot* r : robots_)
+        if (r->config().robot_id == id) return r;
+    return nullptr;
+}
+
+std::string image_path(const std::string& dir, int team, int id) {
+    return (std::filesystem::path(dir) / ("team" + std::to_string(team) + "-robot" + std::to_string(id) + ".image"))
+        .string();
+}
 
 std::string flash_path(const std::string& dir, int team, int id) {
     return (std::filesystem::path(dir) / ("team" + std::to_string(team) + "-robot" + std::to_string(id) + ".flash"))
