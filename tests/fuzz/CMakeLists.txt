@@ -71,3 +71,6 @@ rd_add_test(fuzz-perception-seeds COMMAND fuzz_make_seeds ${CMAKE_CURRENT_BINARY
 set_tests_properties(${RD_TEST_PREFIX}fuzz-perception-seeds PROPERTIES FIXTURES_SETUP perception_seeds)
 set_tests_properties(${RD_TEST_PREFIX}fuzz_vision_packet ${RD_TEST_PREFIX}fuzz_log_reader ${RD_TEST_PREFIX}fuzz_referee
                      ${RD_TEST_PREFIX}fuzz_log_seek PROPERTIES FIXTURES_REQUIRED perception_seeds)
+# Inputs that once crashed a fuzzer stay in its corpus, so every run tries them again.
+file(COPY ${PROJECT_SOURCE_DIR}/tests/data/fuzz/log_seek_wrapping_index_offset.bin
+     DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/fuzz_log_seek.corpus)

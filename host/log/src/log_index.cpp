@@ -22,10 +22,13 @@ Result<LogIndex, LogError> decode_index(std::span<const std::uint8_t> payload, s
     LogIndex index;
     const std::size_t n = (payload.size() - kIndexTrailerBytes) / 8;
     index.offsets.reserve(n);
+    // Subtracted, not added: an entry near 2^64 must not wrap round to a small offset.
+    const std::uint64_t last_start =
+        index_record_offset >= kRecordHeaderBytes ? index_record_offset - kRecordHeaderBytes : 0;
     std::uint64_t previous = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint64_t o = be::get64(payload.subspan(8 * i).first<8>());
-        if (o < kHeaderBytes || o + kRecordHeaderBytes > index_record_offset || (i > 0 && o <= previous)) {
+        if (o < kHeaderBytes || o > last_start || (i > 0 && o <= previous)) {
             return fail(LogError::BadIndex, "index entry " + std::to_string(i) + " (" + std::to_string(o) +
                                                 ") is not a record offset before the index");
         }

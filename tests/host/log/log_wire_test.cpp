@@ -115,4 +115,9 @@ TEST(LogWire, IndexPayloadRoundTrip) {
     auto short_marker = payload;
     short_marker.back() = 'X';
     CHECK(decode_index(short_marker, 2000).error() == LogError::BadIndex);
+    // Found by fuzz_log_seek: an offset whose end (offset + record header) wraps past 2^64.
+    const std::vector<std::uint64_t> wrapping{16, 0xFFFF'FFFF'FFFF'FFF8u};
+    const auto wrapped = decode_index(encode_index(wrapping), 2000);
+    CHECK(wrapped.error() == LogError::BadIndex);
+    STRCMP_CONTAINS("entry 1", wrapped.message().c_str());
 }
