@@ -34,13 +34,13 @@ rd_target_defaults(robot_sim_bench)
 # and perception's medians go into the figures report (tests/figures).
 file(MAKE_DIRECTORY ${RD_FIGURES_DIR}/bench)
 foreach(bench codec_bench perception_bench loop_bench soccer_bench motion_bench robot_sim_bench)
-    set(reported "")
+    set(repeat OFF)
     if(bench MATCHES "^(codec|perception)_bench$")
-        set(reported --benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+        set(repeat ON)
     endif()
     rd_add_test(bench-smoke.${bench}
-        COMMAND ${bench} --benchmark_min_time=0.001 ${reported} --benchmark_out_format=json
-                --benchmark_out=${RD_FIGURES_DIR}/bench/${bench}.json)
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${bench}> -DOUT=${RD_FIGURES_DIR}/bench/${bench}.json
+                -DREPEAT=${repeat} -P ${PROJECT_SOURCE_DIR}/tests/figures/run_benchmark.cmake)
     set_tests_properties(${RD_TEST_PREFIX}bench-smoke.${bench} PROPERTIES FIXTURES_SETUP rd_figures)
 endforeach()
 rd_add_test(bench-smoke.tracker_accuracy

@@ -6,6 +6,7 @@
 
 #include "rd/codec/command_frame.hpp"
 #include "rd/codec/futaba_modem.hpp"
+#include "rd/codec/futaba_modem_side.hpp"
 #include "rd/codec/telemetry_frame.hpp"
 
 using namespace rd::codec;
@@ -83,13 +84,17 @@ void BM_CommandThroughModemFraming6(benchmark::State& state) {
     Decoder sink;
     std::array<std::uint8_t, kMaxCommandFrameBytes> bytes{};
     std::array<std::uint8_t, 128> tbn{};
+    std::array<std::uint8_t, 128> rbn{};
+    constexpr std::uint16_t kHostModem = 0;
     for (auto _ : state) {
         f.sequence++;
         const EncodeResult r = encode_command(f, bytes);
         const ModemEncodeResult m = encode_tbn(config, 255, std::span(bytes).first(r.size), tbn);
-        // The receiving modem emits "RBN" + the same length field and body.
-        rx.push('R', sink);
-        rx.push(std::span(tbn).subspan(2, m.size - 2), sink);
+        benchmark::DoNotOptimize(m);
+        // The robots' modems hand the broadcast on as "RBN" with the host modem as the sender
+        // (the modems' own work, timed here too: it is about as small as ours).
+        const ModemEncodeResult in = encode_rbn(kHostModem, std::span(bytes).first(r.size), rbn);
+        rx.push(std::span(rbn).first(in.size), sink);
     }
     if (sink.ok != static_cast<std::uint64_t>(state.iterations())) state.SkipWithError("frames lost");
 }

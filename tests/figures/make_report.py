@@ -36,7 +36,7 @@ FIRMWARE = [
     ("tick_cycles", "stack_high_water_bytes", "stack high-water mark below main", "B"),
     ("tick_cycles", "typical", "tick, typical (frame every 16 ms, telemetry every 100 ms)", "cycles"),
     ("tick_cycles", "frames", "tick that decodes a command frame", "cycles"),
-    ("tick_cycles", "telemetry", "tick that encodes telemetry (and parses the modem's replies)", "cycles"),
+    ("tick_cycles", "telem", "tick that encodes telemetry (and parses the modem's replies)", "cycles"),
     ("tick_cycles", "params", "tick that decodes, applies and answers a parameter write", "cycles"),
     ("tick_cycles", "encode", "typical tick + encoding the parameter block", "cycles"),
     ("tick_cycles", "store", "typical tick + starting the journal's store", "cycles"),

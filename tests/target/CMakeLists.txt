@@ -61,7 +61,8 @@ rd_add_test(gen5-image-budget
             -DBIN=${RD_GEN5_FIRMWARE_BIN} -DFLASH_LIMIT=65536 -DRAM_LIMIT=16384 -DVECTORS_AT=0x00004020
             -DBOOT_ELF=$<TARGET_FILE:gen5_bootloader> -DBOOT_MAP=${RD_GEN5_BOOTLOADER_MAP}
             -DBOOT_BIN=${RD_GEN5_BOOTLOADER_BIN} -DBOOT_FLASH_LIMIT=16384 -DBOOT_VECTORS_AT=0x00000000
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gen5_image.cmake)
+            -DFIGURES=${RD_FIGURES_DIR}/gen5_image.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gen5_image.cmake)
+set_tests_properties(${RD_TEST_PREFIX}gen5-image-budget PROPERTIES FIXTURES_SETUP rd_figures)
 rd_add_test(gen5-firmware-is-sh2a-elf
     COMMAND ${CMAKE_COMMAND} -DREADELF=${CMAKE_READELF} -DELF=$<TARGET_FILE:gen5_firmware>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sh2a_elf.cmake)

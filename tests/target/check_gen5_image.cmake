@@ -10,7 +10,7 @@
 #   nothing (the ROM cannot be read during them);
 #   the link map names no malloc/free/sbrk user, and no .eh_frame /
 #   .gcc_except_table section has content.
-# Also OBJDUMP.
+# Also OBJDUMP; FIGURES (optional): a file for the figures report.
 function(check_image label elf map bin flash_limit vectors_at)
     execute_process(COMMAND ${SIZE} -A ${elf} OUTPUT_VARIABLE sections RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
@@ -41,6 +41,11 @@ function(check_image label elf map bin flash_limit vectors_at)
         endif()
     endforeach()
     file(SIZE ${bin} bin_bytes)
+    if(DEFINED FIGURES)  # for the figures report (tests/figures)
+        string(REPLACE "gen5 " "" key "${label}")
+        file(APPEND ${FIGURES} "${key}_flash_bytes = ${flash}\n${key}_flash_bytes_limit = ${flash_limit}\n"
+                               "${key}_ram_bytes = ${ram}\n${key}_ram_bytes_limit = ${RAM_LIMIT}\n")
+    endif()
     math(EXPR want_vectors "${vectors_at}")
     message("${label}: flash ${flash} B (limit ${flash_limit}), RAM ${ram} B incl. stack (limit ${RAM_LIMIT}), "
             ".bin ${bin_bytes} B, vectors at ${vectors}")
@@ -74,5 +79,8 @@ function(check_image label elf map bin flash_limit vectors_at)
     message("${label}: no heap, no exception tables; the ROM's P/E code is in RAM and calls nothing")
 endfunction()
 
+if(DEFINED FIGURES)
+    file(WRITE ${FIGURES} "")
+endif()
 check_image("gen5 application" ${ELF} ${MAP} ${BIN} ${FLASH_LIMIT} ${VECTORS_AT})
 check_image("gen5 bootloader" ${BOOT_ELF} ${BOOT_MAP} ${BOOT_BIN} ${BOOT_FLASH_LIMIT} ${BOOT_VECTORS_AT})

@@ -1,0 +1,23 @@
+# One brief run of a Google Benchmark program, its results as JSON in OUT; fails when the
+# program fails or a benchmark reports an error (SkipWithError: its own check failed),
+# which the program's exit status does not show. REPEAT: median of 5 repetitions.
+set(args --benchmark_min_time=0.001 --benchmark_out_format=json --benchmark_out=${OUT})
+if(REPEAT)
+    list(APPEND args --benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+endif()
+execute_process(COMMAND ${PROGRAM} ${args} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${PROGRAM} exited with ${rc}")
+endif()
+file(READ ${OUT} json)
+string(JSON count LENGTH "${json}" benchmarks)
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+    string(JSON failed ERROR_VARIABLE no_field GET "${json}" benchmarks ${i} error_occurred)
+    if(failed)
+        string(JSON name GET "${json}" benchmarks ${i} name)
+        string(JSON why GET "${json}" benchmarks ${i} error_message)
+        message(FATAL_ERROR "${name}: ${why}")
+    endif()
+endforeach()
+message("${count} results, no errors")
