@@ -6,6 +6,7 @@
 // searched so that the two axes need the same time (the paper's fixed split is alpha = 45°).
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "rd/motion/heading.hpp"
@@ -28,9 +29,25 @@ class Trajectory2D {
                                                     const Eigen::Vector2d& to_vel, const Limits& limits,
                                                     double frame_angle);
     // The duration plan_in_frame() would give (the slower axis of the best split), without
-    // building the profiles or stretching the faster one.
+    // building the profiles or stretching the faster one; infinite when the faster axis
+    // cannot be stretched to it (plan_in_frame() would not be synchronized).
     [[nodiscard]] static double min_duration(const State2D& from, const Eigen::Vector2d& to_pos,
                                              const Eigen::Vector2d& to_vel, const Limits& limits, double frame_angle);
+    // Where a split search ended (w = log tan alpha, and the slope of the log time ratio in
+    // w there), to start a nearby problem's search from.
+    struct SplitHint {
+        double w = std::numeric_limits<double>::quiet_NaN();
+        double slope = std::numeric_limits<double>::quiet_NaN();
+    };
+    // min_duration(), and whether plan_with_duration() would find a plan of exactly `duration`.
+    // split_hint (optional): in, a nearby problem's split (or none); out, this one's.
+    struct Reach {
+        double min_duration = 0;
+        bool exact = false;
+    };
+    [[nodiscard]] static Reach reach(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
+                                     const Limits& limits, double frame_angle, double duration,
+                                     SplitHint* split_hint = nullptr);
     // A plan that takes exactly `duration` (>= the synchronised plan's): both axes of that
     // plan stretched to it with their shares of the limits. False when one cannot be.
     [[nodiscard]] static bool plan_with_duration(const State2D& from, const Eigen::Vector2d& to_pos,
@@ -43,6 +60,11 @@ class Trajectory2D {
     [[nodiscard]] double duration() const { return duration_; }
     // After the end the end state moves on at the end velocity.
     [[nodiscard]] State2D at(double t) const;
+    // The same, for times that never decrease from call to call (sampling in order).
+    struct Cursor {
+        std::size_t first = 0, second = 0;
+    };
+    [[nodiscard]] State2D at(double t, Cursor& cursor) const;
     [[nodiscard]] Eigen::Vector2d accel_at(double t) const;
     // Both axes end within a microsecond of each other (false only when the end velocity
     // leaves no split of the limits that lets the slower axis catch up).
@@ -53,12 +75,13 @@ class Trajectory2D {
    private:
     struct Split;
     static Split search(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
-                        const Limits& limits, double frame_angle);
+                        const Limits& limits, double frame_angle, SplitHint* hint = nullptr);
+    static Trajectory2D from_split(const Eigen::Vector2d& origin, const Split& split, const Limits& limits);
     Eigen::Vector2d origin_{0, 0};
     Eigen::Vector2d along_{1, 0};
     Profile1D first_, second_;
     double duration_ = 0;
-    double alpha_ = 0.25 * 3.141592653589793;  // the split of the limits (first axis: cos)
+    std::array<double, 2> share_{0.7071067811865476, 0.7071067811865476};  // the split: cos alpha, sin alpha
     bool synchronized_ = true;
 };
 
