@@ -293,6 +293,20 @@ State1D Profile1D::at(double t, std::size_t& segment) const {
     return {s.pos + s.vel * dt + 0.5 * a * dt * dt, s.vel + a * dt};
 }
 
+std::array<double, 2> Profile1D::extent() const {
+    std::array<double, 2> out{start_.pos, start_.pos};
+    const auto take = [&](double x) { out = {std::min(out[0], x), std::max(out[1], x)}; };
+    for (std::size_t i = 0; i < count_; ++i) {
+        const State1D& s = segment_start_[i];
+        const double a = segments_[i].accel_mps2, d = segments_[i].duration_s;
+        // The velocity crosses zero inside the segment: a turning point.
+        if (a != 0 && s.vel * (s.vel + a * d) < 0) take(s.pos - 0.5 * s.vel * s.vel / a);
+        take(s.pos + s.vel * d + 0.5 * a * d * d);
+    }
+    take(end_.pos);
+    return out;
+}
+
 double Profile1D::accel_at(double t) const {
     if (t < 0 || t >= duration_ || count_ == 0) return 0;
     std::size_t i = count_ - 1;

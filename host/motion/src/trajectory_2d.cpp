@@ -9,6 +9,7 @@ namespace rd::motion {
 namespace {
 
 constexpr double kSyncTolerance_s = 1e-6;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kMaxIterations = 40;
 // A bracket this narrow whose ends' log time gaps are both this far from zero holds a jump,
 // not a root: for a root the gap's slope in w would have to pass 100.
@@ -292,6 +293,20 @@ State2D Trajectory2D::at(double t, Cursor& cursor) const {
     const Eigen::Vector2d left(-along_.y(), along_.x());
     const State1D a = first_.at(t, cursor.first), b = second_.at(t, cursor.second);
     return {origin_ + along_ * a.pos + left * b.pos, along_ * a.vel + left * b.vel};
+}
+
+std::array<Eigen::Vector2d, 2> Trajectory2D::extent() const {
+    const Eigen::Vector2d left(-along_.y(), along_.x());
+    const std::array<double, 2> a = first_.extent(), b = second_.extent();
+    std::array<Eigen::Vector2d, 2> out{Eigen::Vector2d::Constant(kInfinity), Eigen::Vector2d::Constant(-kInfinity)};
+    for (const double x : a) {
+        for (const double y : b) {
+            const Eigen::Vector2d corner = origin_ + along_ * x + left * y;
+            out[0] = out[0].cwiseMin(corner);
+            out[1] = out[1].cwiseMax(corner);
+        }
+    }
+    return out;
 }
 
 Eigen::Vector2d Trajectory2D::accel_at(double t) const {

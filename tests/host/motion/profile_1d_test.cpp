@@ -159,3 +159,15 @@ TEST(Profile1D, PlanWithDurationWaitsWhenAlreadyThere) {
     DOUBLES_EQUAL(1.5, p.duration(), 0);
     DOUBLES_EQUAL(2, p.at(1).pos, 0);
 }
+
+TEST(Profile1D, ExtentHoldsTheTurningPointOfAnOvershoot) {
+    // From 0 at 2 m/s back to 0 at rest: it runs on to v0^2 / (2 decel) = 4 / 6 m, then returns.
+    const Profile1D p = Profile1D::plan(0, 2, 0, 0, 2, 3, 3);
+    const std::array<double, 2> e = p.extent();
+    DOUBLES_EQUAL(0.0, e[0], 1e-9);
+    DOUBLES_EQUAL(2.0 / 3.0, e[1], 1e-9);
+    // Straight from -1 to 1: the ends.
+    const std::array<double, 2> s = Profile1D::plan(-1, 0, 1, 0, 2, 3, 3).extent();
+    DOUBLES_EQUAL(-1.0, s[0], 1e-12);
+    DOUBLES_EQUAL(1.0, s[1], 1e-12);
+}

@@ -156,3 +156,24 @@ TEST(Trajectory2D, HeadingTurnsTheShortWayAround) {
     DOUBLES_EQUAL(2 * std::sqrt(20 * deg / 20), h.duration_s, 1e-9);
     DOUBLES_EQUAL(std::numbers::pi, rd::motion::wrap_angle(-std::numbers::pi), 1e-15);
 }
+
+TEST(Trajectory2D, ExtentHoldsEverySampleAndIsTight) {
+    rd::motion::testing::Random random(21);
+    for (int i = 0; i < 200; ++i) {
+        const State2D from{{random.uniform(-3, 3), random.uniform(-2, 2)},
+                           {random.uniform(-2, 2), random.uniform(-2, 2)}};
+        const Eigen::Vector2d to(random.uniform(-3, 3), random.uniform(-2, 2));
+        const Trajectory2D t = Trajectory2D::plan(from, to, {0, 0}, Limits{});
+        const std::array<Eigen::Vector2d, 2> box = t.extent();
+        Eigen::Vector2d lo = from.pos, hi = from.pos;
+        for (double s = 0; s <= t.duration(); s += 1e-3) {
+            const Eigen::Vector2d p = t.at(s).pos;
+            CHECK(p.x() >= box[0].x() - 1e-9 && p.y() >= box[0].y() - 1e-9);
+            CHECK(p.x() <= box[1].x() + 1e-9 && p.y() <= box[1].y() + 1e-9);
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        // The box of the two axes' extents in the trajectory's own frame: no more than that.
+        CHECK((box[1] - box[0]).norm() <= std::sqrt(2.0) * (hi - lo).norm() + 0.02);
+    }
+}

@@ -43,6 +43,8 @@ class Profile1D {
     // remembers where the last one was.
     [[nodiscard]] State1D at(double t, std::size_t& segment) const;
     [[nodiscard]] double accel_at(double t) const;
+    // The least and the greatest position over [0, duration].
+    [[nodiscard]] std::array<double, 2> extent() const;
     [[nodiscard]] State1D start() const { return start_; }
     [[nodiscard]] State1D end() const { return end_; }
     [[nodiscard]] std::size_t segment_count() const { return count_; }

@@ -66,6 +66,9 @@ class Trajectory2D {
     };
     [[nodiscard]] State2D at(double t, Cursor& cursor) const;
     [[nodiscard]] Eigen::Vector2d accel_at(double t) const;
+    // The smallest box along the field's axes (least corner, greatest corner) that holds the
+    // motion over [0, duration].
+    [[nodiscard]] std::array<Eigen::Vector2d, 2> extent() const;
     // Both axes end within a microsecond of each other (false only when the end velocity
     // leaves no split of the limits that lets the slower axis catch up).
     [[nodiscard]] bool synchronized() const { return synchronized_; }
