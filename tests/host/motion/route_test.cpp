@@ -185,3 +185,82 @@ TEST(RouteClosedLoop, ThroughCrossingRobots) {
     CHECK(res.closest > 0);
     CHECK_EQUAL(0, res.side_flips);
 }
+
+TEST(RouteClosedLoop, TurnsAwayFromADiscItStandsBeside) {
+    // Regression (engine sweep, their penalty, seed 40): the robot stands 4 cm outside a
+    // large keep-out disc with its goal behind it and two robots closing the way over the
+    // top. The direct way enters the disc within 0.12 s; a way that turns away first does
+    // not, so the robot must not brake and stand there.
+    const std::vector<Obstacle> scene{{{-2.5, 0}, {0, 0}, 0.515},
+                                      {{-2.651, 0.652}, {0, 0}, 0.09},
+                                      {{-2.314, 1.009}, {0, 0}, 0.09},
+                                      {{-4.2, 0}, {0, 0}, 0.09}};
+    RouteRequest r = request({-2.927, 0.483}, {-1.4, 0.483}, scene);
+    RoutePlanner planner;
+    const Route first = planner.plan(r);
+    CHECK(first.collision_free);
+    CHECK(first.path.size() > 2);
+    CHECK(first.command_vel.norm() > 0.01);
+    const LoopResult res = drive(r, scene, 10);
+    CHECK(res.reached);
+    CHECK(res.closest > 0);
+}
+
+TEST(Route, AWayThatOnlyJustClearsAfterAViaKeepsLastFramesSideOrGoesDirect) {
+    // Regression: last frame went round a robot (below it); now the robot has moved up and
+    // the direct way, bowed by the robot's velocity, clears it by less than the room a side
+    // switch asks for. Nothing is hit to pass beside: the planner used to read the zone
+    // "hit" at index -1 and sent a NaN command (the engine's role assignment then hung).
+    std::vector<Obstacle> robot{{{0, 0.02}, {0, 0}, 0.09}};
+    RoutePlanner planner;
+    const Route round = planner.plan(request({-2, 0}, {2, 0}, robot));
+    CHECK(round.has_via);
+    CHECK_EQUAL(-1, round.side);
+    robot[0].pos = {0, 0.15};
+    RouteRequest r = request({-1, 0}, {2, 0}, robot);
+    r.robot.vel = {1.2, -0.25};
+    const Route now = planner.plan(r);
+    CHECK(now.ok && now.collision_free);
+    CHECK(now.side == 0 || now.side == -1);
+    CHECK(std::isfinite(now.command_vel.x()) && std::isfinite(now.command_vel.y()));
+    for (const Eigen::Vector2d& p : now.path) CHECK(std::isfinite(p.x()) && std::isfinite(p.y()));
+    CHECK(closest_approach(now, robot, 0.09) > 0);
+}
+
+TEST(Route, BrakesForARobotItCannotMissButNotForARuleZone) {
+    // At 2 m/s the robot needs 0.67 m to stop and cannot swerve 0.2 m in time: a robot
+    // (hard) ahead makes it brake; the same disc as a rule zone (soft) does not: the depth
+    // it enters even when braking at once is allowed, and the route goes on.
+    std::vector<Obstacle> ahead{{{0.6, 0}, {0, 0}, 0.1}};
+    RouteRequest r = request({0, 0}, {2, 0}, ahead);
+    r.robot.vel = {2, 0};
+    RoutePlanner planner;
+    const Route hard = planner.plan(r);
+    CHECK(hard.hits_hard);
+    CHECK(hard.command_vel.x() < 2 - 0.9 * r.limits.decel_mps2 * r.period_s);
+    DOUBLES_EQUAL(0.0, hard.command_vel.y(), 1e-12);
+    ahead[0].soft = true;
+    r.obstacles = ahead;
+    planner.reset();
+    const Route soft = planner.plan(r);
+    CHECK_FALSE(soft.hits_hard);
+    CHECK((soft.command_vel - soft.sample(r.period_s).vel).norm() < 1e-12);
+}
+
+TEST(Route, ARobotStartingInsideSomethingLeavesIt) {
+    const std::vector<Obstacle> beside{{{0.05, 0}, {0, 0}, 0.09}};
+    RouteRequest r = request({0, 0}, {-2, 0.3}, beside);
+    RoutePlanner planner;
+    const Route route = planner.plan(r);
+    CHECK(route.ok && route.leaving);
+    CHECK(route.collision_free);
+    // Out within the time it takes to cross the grown disc, and never back in.
+    bool out = false;
+    for (double t = 0; t <= route.duration_s; t += 0.005) {
+        const double gap = (route.sample(t).pos - beside[0].pos).norm() - (0.09 + 0.09 + 0.03);
+        if (gap > 0) out = true;
+        if (out) CHECK(gap > -1e-3);
+        if (t > 0.5) CHECK(out);
+    }
+    CHECK((route.sample(route.duration_s).pos - r.to).norm() < 1e-5);
+}

@@ -1,0 +1,58 @@
+#pragma once
+// A route's motion: synchronised 2-D trajectories (legs), each from where the one before
+// ends, through the route's via points at the velocities chosen for them.
+#include <array>
+#include <limits>
+#include <span>
+
+#include "rd/motion/trajectory_2d.hpp"
+
+namespace rd::motion {
+
+inline constexpr double kNever = std::numeric_limits<double>::infinity();
+
+class RouteMotion {
+   public:
+    static constexpr int kMaxLegs = 6;
+
+    // False (and nothing added) when it holds kMaxLegs already.
+    bool add(const Trajectory2D& leg);
+    [[nodiscard]] int legs() const { return count_; }
+    [[nodiscard]] const Trajectory2D& leg(int i) const { return legs_[static_cast<std::size_t>(i)]; }
+    [[nodiscard]] double leg_start(int i) const { return start_[static_cast<std::size_t>(i)]; }
+    [[nodiscard]] double duration() const { return duration_; }
+    // After the end: the end state moving on at the end velocity.
+    [[nodiscard]] State2D at(double t) const;
+    // The same, for times that never decrease from call to call.
+    struct Cursor {
+        int leg = 0;
+        Trajectory2D::Cursor inner;
+    };
+    [[nodiscard]] State2D at(double t, Cursor& cursor) const;
+
+   private:
+    std::array<Trajectory2D, kMaxLegs> legs_;
+    std::array<double, kMaxLegs> start_{};
+    int count_ = 0;
+    double duration_ = 0;
+};
+
+// The velocity to pass a via point at, coming from `from` and going on to `next`: along the
+// way in, so the leg to it runs straight from rest and its first command points at it; as
+// fast as that leg can reach and the way on can still stop from, less the sharper the turn
+// (a turn of 90 degrees or more stops there).
+[[nodiscard]] Eigen::Vector2d via_velocity(const State2D& from, const Eigen::Vector2d& via, const Eigen::Vector2d& next,
+                                           const Limits& limits);
+
+// Appends the leg from `at` to `via` (passing it on the way to `next`) and moves `at` there.
+// A leg that cannot be synchronised is planned again slower through the via, then at rest.
+// False (nothing added) when even that fails or `out` is full.
+bool add_leg(State2D& at, const Eigen::Vector2d& via, const Eigen::Vector2d& next, const Limits& limits,
+             RouteMotion& out);
+
+// The legs from `from` through `vias` to `to` (arriving at to_vel), appended to `out`; false
+// when they do not fit or a leg to a via cannot be synchronised.
+bool chain(const State2D& from, std::span<const Eigen::Vector2d> vias, const Eigen::Vector2d& to,
+           const Eigen::Vector2d& to_vel, const Limits& limits, RouteMotion& out);
+
+}  // namespace rd::motion
