@@ -18,7 +18,7 @@ struct LinkDemoOptions {
     std::string tty;
     std::string udp;
     std::vector<int> ids;
-    int team = 0;
+    int team = 1;        // the frames' team id: [radio] team_id unless --team is given
     bool check = false;  // exit 1 unless telemetry shows the capacitor charging and the wheels following
 };
 

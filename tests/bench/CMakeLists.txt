@@ -11,11 +11,16 @@ add_executable(tracker_accuracy tracker_accuracy.cpp)
 target_link_libraries(tracker_accuracy PRIVATE rd_perception_testkit)
 rd_target_defaults(tracker_accuracy)
 
+add_executable(loop_bench loop_bench.cpp)
+target_link_libraries(loop_bench PRIVATE rd_loop rd_perception_testkit benchmark::benchmark)
+rd_target_defaults(loop_bench)
+
 add_executable(soccer_bench soccer_bench.cpp)
 target_link_libraries(soccer_bench PRIVATE rd_soccer benchmark::benchmark)
 target_include_directories(soccer_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/host/soccer)
 target_compile_definitions(soccer_bench PRIVATE RD_PLAYBOOK_DIR="${PROJECT_SOURCE_DIR}/host/playbook")
 rd_target_defaults(soccer_bench)
+
 add_executable(motion_bench motion_bench.cpp)
 target_link_libraries(motion_bench PRIVATE rd_motion_testkit benchmark::benchmark)
 rd_target_defaults(motion_bench)

@@ -1,4 +1,4 @@
-add_library(rd_perception_testkit STATIC synthetic.cpp accuracy.cpp)
+add_library(rd_perception_testkit STATIC synthetic.cpp accuracy.cpp ball_world.cpp world_scoring.cpp world_scenarios.cpp)
 target_include_directories(rd_perception_testkit PUBLIC .)
 target_link_libraries(rd_perception_testkit PUBLIC rd_tracker rd_vision)
 rd_target_defaults(rd_perception_testkit)
@@ -11,3 +11,7 @@ rd_target_defaults(rd_perception_test_main)
 add_executable(make_match_log make_match_log.cpp)
 target_link_libraries(make_match_log PRIVATE rd_perception_testkit rd_log rd_referee)
 rd_target_defaults(make_match_log)
+
+add_executable(play_log_udp play_log_udp.cpp)
+target_link_libraries(play_log_udp PRIVATE rd_log)
+rd_target_defaults(play_log_udp)
