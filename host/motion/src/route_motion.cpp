@@ -13,18 +13,25 @@ constexpr double kReachShare = 0.8;     // of the speed the leg to a via could r
 
 bool RouteMotion::add(const Trajectory2D& leg) {
     if (count_ == kMaxLegs) return false;
-    legs_[static_cast<std::size_t>(count_)] = leg;
+    new (store_.data() + slot(count_)) Trajectory2D(leg);
     start_[static_cast<std::size_t>(count_)] = duration_;
     duration_ += leg.duration();
     ++count_;
     return true;
 }
 
+void RouteMotion::copy_from(const RouteMotion& other) {
+    for (int i = 0; i < other.count_; ++i) new (store_.data() + slot(i)) Trajectory2D(other.leg(i));
+    start_ = other.start_;
+    count_ = other.count_;
+    duration_ = other.duration_;
+}
+
 State2D RouteMotion::at(double t) const {
     if (count_ == 0) return {};
     int i = count_ - 1;
     while (i > 0 && start_[static_cast<std::size_t>(i)] > t) --i;
-    return legs_[static_cast<std::size_t>(i)].at(t - start_[static_cast<std::size_t>(i)]);
+    return leg(i).at(t - start_[static_cast<std::size_t>(i)]);
 }
 
 State2D RouteMotion::at(double t, Cursor& cursor) const {
@@ -33,8 +40,7 @@ State2D RouteMotion::at(double t, Cursor& cursor) const {
         ++cursor.leg;
         cursor.inner = {};
     }
-    const auto i = static_cast<std::size_t>(cursor.leg);
-    return legs_[i].at(t - start_[i], cursor.inner);
+    return leg(cursor.leg).at(t - start_[static_cast<std::size_t>(cursor.leg)], cursor.inner);
 }
 
 Eigen::Vector2d via_velocity(const State2D& from, const Eigen::Vector2d& via, const Eigen::Vector2d& next,

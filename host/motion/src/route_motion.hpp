@@ -2,8 +2,11 @@
 // A route's motion: synchronised 2-D trajectories (legs), each from where the one before
 // ends, through the route's via points at the velocities chosen for them.
 #include <array>
+#include <cstddef>
 #include <limits>
+#include <new>
 #include <span>
+#include <type_traits>
 
 #include "rd/motion/trajectory_2d.hpp"
 
@@ -15,10 +18,21 @@ class RouteMotion {
    public:
     static constexpr int kMaxLegs = 6;
 
+    RouteMotion() = default;
+    // Copies only the legs it holds: the planner keeps several ways a frame.
+    RouteMotion(const RouteMotion& other) { copy_from(other); }
+    RouteMotion& operator=(const RouteMotion& other) {
+        if (this != &other) copy_from(other);
+        return *this;
+    }
+    ~RouteMotion() = default;
+
     // False (and nothing added) when it holds kMaxLegs already.
     bool add(const Trajectory2D& leg);
     [[nodiscard]] int legs() const { return count_; }
-    [[nodiscard]] const Trajectory2D& leg(int i) const { return legs_[static_cast<std::size_t>(i)]; }
+    [[nodiscard]] const Trajectory2D& leg(int i) const {
+        return *std::launder(reinterpret_cast<const Trajectory2D*>(store_.data() + slot(i)));
+    }
     [[nodiscard]] double leg_start(int i) const { return start_[static_cast<std::size_t>(i)]; }
     [[nodiscard]] double duration() const { return duration_; }
     // After the end: the end state moving on at the end velocity.
@@ -31,7 +45,13 @@ class RouteMotion {
     [[nodiscard]] State2D at(double t, Cursor& cursor) const;
 
    private:
-    std::array<Trajectory2D, kMaxLegs> legs_;
+    // Legs live in raw storage, constructed as they are added: a way that is never planned
+    // far costs nothing to make or copy.
+    static_assert(std::is_trivially_destructible_v<Trajectory2D>);  // a leg is overwritten in place
+    static constexpr std::size_t slot(int i) { return static_cast<std::size_t>(i) * sizeof(Trajectory2D); }
+    void copy_from(const RouteMotion& other);
+
+    alignas(Trajectory2D) std::array<std::byte, kMaxLegs * sizeof(Trajectory2D)> store_;
     std::array<double, kMaxLegs> start_{};
     int count_ = 0;
     double duration_ = 0;
