@@ -104,7 +104,7 @@ CruiseFit fit_cruise(double v0, double d, double v1, double v_max, double accel,
     const auto edge = [&](double inside, int step) {  // step -1: toward -v_max, +1: toward +v_max
         double prev = inside, r_prev = ramps(inside);
         for (int k = step < 0 ? 4 : 0; k >= 0 && k < 5; k += step) {
-            const double c = cuts[k];
+            const double c = cuts[static_cast<std::size_t>(k)];
             if ((step < 0 && c >= prev) || (step > 0 && c <= prev)) continue;
             const double r = ramps(c);
             if (r > duration) return prev + (c - prev) * (duration - r_prev) / (r - r_prev);  // linear on a piece
