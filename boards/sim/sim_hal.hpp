@@ -14,6 +14,7 @@
 #include "rd/hal/ir_pairs.hpp"
 #include "rd/hal/kicker_io.hpp"
 #include "rd/hal/motors.hpp"
+#include "rd/hal/system_reset.hpp"
 #include "rd/hal/uart.hpp"
 #include "rd/hal/watchdog.hpp"
 
@@ -102,14 +103,15 @@ class SimKickerIo final : public hal::Booster, public hal::Solenoids {
     const BoardTime& time_;
 };
 
+// The robot's UART on its modem, or on a cable to the host.
 class SimUart final : public hal::Uart {
    public:
-    SimUart(FutabaModemModel& modem, const BoardTime& time) : modem_(modem), time_(time) {}
+    SimUart(DtePort& modem, const BoardTime& time) : modem_(modem), time_(time) {}
     std::size_t read(std::span<std::uint8_t> out) override { return modem_.dte_read(out, time_.now_ns); }
     std::size_t write(std::span<const std::uint8_t> bytes) override { return modem_.dte_write(bytes, time_.now_ns); }
 
    private:
-    FutabaModemModel& modem_;
+    DtePort& modem_;
     const BoardTime& time_;
 };
 
@@ -139,6 +141,13 @@ class SimWatchdog final : public hal::Watchdog {
     const BoardTime& time_;
     Nanos fed_ns_ = 0;
     bool bit_ = false;
+};
+
+// The firmware asks for a restart (after an update); the robot does it when the tick ends.
+class SimReset final : public hal::SystemReset {
+   public:
+    void restart() override { requested = true; }
+    bool requested = false;
 };
 
 }  // namespace rd::simboard

@@ -56,6 +56,15 @@ void MotionController::set_target(const BodyVelocity& target) {
 void MotionController::brake() {
     status_.braking = true;
     status_.target = {};
+    wheel_test_ = false;
+}
+
+void MotionController::start_wheel_test(std::size_t wheel, float speed_radps) {
+    if (wheel >= kWheelCount) return;
+    if (!wheel_test_ || wheel != test_wheel_) test_setpoint_radps_ = 0.0f;
+    wheel_test_ = true;
+    test_wheel_ = wheel;
+    test_target_radps_ = speed_radps;
 }
 
 void MotionController::limit_acceleration(float dt_s) {
@@ -88,14 +97,11 @@ void MotionController::measure(float dt_s) {
 void MotionController::update_stall(std::size_t wheel, hal::Micros now_us) {
     const float want = std::fabs(status_.wheel_setpoint_radps[wheel]);
     const bool stalling = want > 1.0f && std::fabs(status_.wheel_speed_radps[wheel]) < config_.stall_fraction * want;
-    if (stalling && !stalling_[wheel]) stall_since_us_[wheel] = now_us;
-    stalling_[wheel] = stalling;
+    const bool stalled = stall_[wheel].update(stalling, now_us, config_.stall_timeout_ms);
     const auto bit = static_cast<std::uint8_t>(1u << wheel);
     // A stalled wheel is released once it is commanded to stand still.
     if (want <= 1.0f) status_.stalled_wheels = static_cast<std::uint8_t>(status_.stalled_wheels & ~bit);
-    if (stalling && hal::elapsed_us(now_us, stall_since_us_[wheel]) >= config_.stall_timeout_ms * 1000u) {
-        status_.stalled_wheels = static_cast<std::uint8_t>(status_.stalled_wheels | bit);
-    }
+    if (stalled) { status_.stalled_wheels = static_cast<std::uint8_t>(status_.stalled_wheels | bit); }
     status_.wheel_fault = status_.stalled_wheels != 0;
 }
 
@@ -115,6 +121,12 @@ void MotionController::step(hal::Micros now_us) {
     limit_acceleration(dt_s);
 
     auto wheels = kinematics_.to_wheels(status_.setpoint);
+    if (wheel_test_) {
+        const float step = config_.max_linear_accel_mps2 / config_.geometry.wheel_radius_m * dt_s;
+        test_setpoint_radps_ = approach(test_setpoint_radps_, test_target_radps_, step);
+        wheels = {};
+        wheels[test_wheel_] = test_setpoint_radps_;
+    }
     // Scale the whole command so the wheel that needs the most duty gets exactly the
     // limit: every wheel shrinks by the same factor, so the body direction is kept.
     float worst = 0.0f;
