@@ -1,5 +1,5 @@
 # The host configuration file: schema tables, TOML loader (toml++), formatter.
-add_library(rd_config STATIC src/apply.cpp src/host_schema.cpp src/load.cpp src/toml_items.cpp)
+add_library(rd_config STATIC src/apply.cpp src/host_port.cpp src/host_schema.cpp src/load.cpp src/toml_items.cpp)
 target_include_directories(rd_config PUBLIC include)
 target_link_libraries(rd_config PUBLIC rd_tracker rd_vision PRIVATE fmt::fmt)
 rd_target_defaults(rd_config)

@@ -5,6 +5,7 @@
 // section has one key per member.
 #include <arpa/inet.h>
 
+#include "rd/config/host_port.hpp"
 #include "rd/config/load.hpp"
 
 namespace rd::config {
@@ -71,9 +72,13 @@ std::size_t members(SoccerSettings& c) {
     [[maybe_unused]] auto& [playbook, max_robots] = c;
     return 2;
 }
+std::size_t members(ViewSettings& c) {
+    [[maybe_unused]] auto& [address, max_rate_hz, max_pages] = c;
+    return 3;
+}
 // Every member of HostConfig is one of the sections below (TrackerConfig: three).
 [[maybe_unused]] void every_member_is_a_section(HostConfig& c) {
-    [[maybe_unused]] auto& [team, network, radio, loop, tracker, robot, soccer] = c;
+    [[maybe_unused]] auto& [team, network, radio, loop, tracker, robot, soccer, view] = c;
     [[maybe_unused]] auto& [ball, robots, latency] = c.tracker;
 }
 
@@ -264,9 +269,29 @@ Section<HostConfig> soccer_section() {
             }};
 }
 
+std::optional<std::string> host_port(std::string_view s) {
+    auto parsed = parse_host_port(s);
+    if (parsed) return std::nullopt;
+    return parsed.message();
+}
+
+Section<HostConfig> view_section() {
+    using B = Bind<HostConfig, &HostConfig::view>;
+    return {"view",
+            "The web view (--view)",
+            members_of<ViewSettings>(),
+            {
+                B::text<&ViewSettings::address>("address", host_port,
+                                                "HOST:PORT it listens on (--view-address); 0.0.0.0: every interface"),
+                B::real<&ViewSettings::max_rate_hz>("max_rate_hz", "Hz", {1.0, 240.0},
+                                                    "messages per second to a page at most"),
+                B::integer<&ViewSettings::max_pages>("max_pages", "pages", {1, 16}, "pages watching at once"),
+            }};
+}
+
 std::vector<Section<HostConfig>> make_sections() {
-    return {team_section(),          network_section(), radio_section(), loop_section(),  ball_section(),
-            robot_tracker_section(), latency_section(), robot_section(), soccer_section()};
+    return {team_section(),          network_section(), radio_section(), loop_section(),   ball_section(),
+            robot_tracker_section(), latency_section(), robot_section(), soccer_section(), view_section()};
 }
 
 }  // namespace

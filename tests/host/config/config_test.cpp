@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rd/config/apply.hpp"
+#include "rd/config/host_port.hpp"
 #include "rd/config/load.hpp"
 
 // Last: CppUTest redefines new for leak detection.
@@ -41,7 +42,7 @@ config::Value other_value(const config::Key<HostConfig>& k, const config::Value&
         }
         case config::Kind::Flag: return !std::get<bool>(now);
         case config::Kind::Text:
-            for (const char* c : {"239.1.2.3", "10.1.2.3", ""}) {
+            for (const char* c : {"239.1.2.3", "10.1.2.3", "", "0.0.0.0:9090"}) {
                 if ((k.check == nullptr || !k.check(c)) && std::get<std::string>(now) != c) return std::string(c);
             }
             break;
@@ -141,7 +142,7 @@ TEST(ConfigErrors, EveryErrorAtOnceWithItsPositionAndWhatWasExpected) {
         "float)\n"
         "bad.toml:12:16: tracker.ball.meas_sigma_m: expected a number greater than 0 (m), got an array\n"
         "bad.toml:14:2: unknown section [trackr]; did you mean 'tracker'? expected one of: team, network, radio, "
-        "loop, tracker, robot, soccer\n"
+        "loop, tracker, robot, soccer, view\n"
         "bad.toml:18:13: robot.v_max_mps: expected a number greater than 0 and at most 4 (m/s), got 0 (an integer)\n"
         "bad.toml:19:16: robot.kick_max_mps: expected a number from 0 to 12.7 (m/s), got nan (a float)\n"
         "bad.toml:20:1: unknown key 'color' in [robot]; expected one of: v_max_mps, accel_mps2, decel_mps2, "
@@ -174,7 +175,7 @@ TEST(ConfigErrors, TablesAndKeysInTheWrongPlace) {
         "place.toml");
     STRCMP_EQUAL(
         "place.toml:1:1: 'team_id' is outside every section; expected one of: team, network, radio, loop, tracker, "
-        "robot, soccer\n"
+        "robot, soccer, view\n"
         "place.toml:2:1: [team] must be a table, got an integer\n"
         "place.toml:4:1: unknown key 'x' in [tracker]; expected one of: tracker.ball, tracker.robot, "
         "tracker.latency\n"
@@ -215,6 +216,27 @@ TEST(ConfigSchema, EachKeyReachesAFieldOfItsOwn) {
             }
         }
     }
+}
+
+TEST_GROUP(HostPort){};
+
+TEST(HostPort, AddressesToListenOnAndWhyOthersAreRefused) {
+    const auto ok = config::parse_host_port("0.0.0.0:9090");
+    CHECK(ok.ok());
+    STRCMP_EQUAL("0.0.0.0", ok.value().host.c_str());
+    LONGS_EQUAL(9090, ok.value().port);
+    STRCMP_EQUAL("127.0.0.1", config::parse_host_port("localhost:0").value().host.c_str());
+    LONGS_EQUAL(65535, config::parse_host_port("127.0.0.1:65535").value().port);
+    for (const char* bad : {"127.0.0.1", "127.0.0.1:", "127.0.0.1:65536", "127.0.0.1:80x", "host:80", ":80", "1.2.3:80",
+                            "127.0.0.1:-1"}) {
+        const auto r = config::parse_host_port(bad);
+        if (r.ok()) FAIL(bad);
+        STRCMP_CONTAINS("expected HOST:PORT, e.g. 127.0.0.1:8080", r.message().c_str());
+    }
+    STRCMP_CONTAINS("the port is not a number from 0 to 65535", config::parse_host_port("a:99999").message().c_str());
+    const auto loaded = config::load_host_config("[view]\naddress = \"127.0.0.1\"\n", "view.toml");
+    LONGS_EQUAL(1, loaded.errors.size());
+    STRCMP_CONTAINS("view.toml:2:11: view.address: ", loaded.errors[0].c_str());
 }
 
 // The schema is built on first use and kept: build it before CppUTest's leak check starts.

@@ -50,6 +50,13 @@ struct SoccerSettings {
     int max_robots = 8;                      // we play with (the paper's View setting); a command frame holds 8
 };
 
+// The web view (host/view): where it listens and how much it sends.
+struct ViewSettings {
+    std::string address = "127.0.0.1:8080";  // HOST:PORT (--view-address); 0.0.0.0 serves every interface
+    double max_rate_hz = 60.0;               // messages per second to a page at most (a frame each, or fewer)
+    int max_pages = 4;                       // pages watching at once
+};
+
 struct HostConfig {
     TeamConfig team;
     NetworkConfig network;
@@ -58,6 +65,7 @@ struct HostConfig {
     tracker::TrackerConfig tracker;
     RobotLimits robot;
     SoccerSettings soccer;
+    ViewSettings view;
 };
 
 }  // namespace rd::config
