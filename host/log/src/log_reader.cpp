@@ -233,4 +233,34 @@ Result<SeekResult, LogError> LogReader::seek_to_time(std::int64_t t_ns) {
     }
 }
 
+Result<std::optional<std::int64_t>, LogError> LogReader::last_receive_ns() {
+    auto index = read_index();
+    if (!index && index.error() != LogError::BadIndex) return fail(index.error(), index.message());
+    if (index && index.value() && !index.value()->offsets.empty()) {
+        const Position resume = position();
+        auto h = header_at(index.value()->offsets.back());
+        if (auto r = restore(resume); !r) return fail(r.error(), r.message());
+        if (!h) return fail(h.error(), h.message());
+        return std::optional<std::int64_t>(h.value().receive_ns);
+    }
+    std::optional<std::int64_t> last;
+    for (;;) {
+        if (!pending_) {
+            auto h = read_header();
+            if (!h)
+                return h.error() == LogError::Truncated ? Result<std::optional<std::int64_t>, LogError>(last)
+                                                        : fail(h.error(), h.message());
+            if (!h.value()) return last;
+            pending_ = h.value();
+        }
+        const Header header = *pending_;
+        pending_.reset();
+        auto n = source_->skip(static_cast<std::uint64_t>(header.size));
+        if (!n) return fail(n.error(), n.message());
+        offset_ += n.value();
+        if (n.value() != static_cast<std::uint64_t>(header.size)) return last;  // cut inside this record
+        if (header.type != static_cast<std::int32_t>(MessageType::Index2021)) last = header.receive_ns;
+    }
+}
+
 }  // namespace rd::log

@@ -94,6 +94,28 @@ TEST(LogWire, SeekWithoutAnIndexReadsForward) {
     LONGS_EQUAL(500, payload_number(*reader.value().next().value()));
 }
 
+TEST(LogWire, LastReceiveTimeThroughTheIndexOrReadingForward) {
+    constexpr std::int64_t kLast = 1'000'000'000 + 999 * 4'000'000ll;
+    const auto indexed = indexed_log(1000, true);
+    auto reader = LogReader::open(std::make_unique<MemorySource>(indexed.bytes()));
+    const auto last = reader.value().last_receive_ns();
+    CHECK(last.ok());
+    CHECK(*last.value() == kLast);                                   // the index record is not the last
+    LONGS_EQUAL(0, payload_number(*reader.value().next().value()));  // position kept
+    const auto plain = indexed_log(1000, false);
+    auto r2 = LogReader::open(std::make_unique<MemorySource>(plain.bytes()));
+    CHECK(*r2.value().last_receive_ns().value() == kLast);
+    // Cut inside the last record: the one before it is the last whole one.
+    auto cut = plain.bytes();
+    cut.resize(cut.size() - 1);
+    auto r3 = LogReader::open(std::make_unique<MemorySource>(cut));
+    CHECK(*r3.value().last_receive_ns().value() == kLast - 4'000'000);
+    // No records.
+    const auto none = indexed_log(0, false);
+    auto r4 = LogReader::open(std::make_unique<MemorySource>(none.bytes()));
+    CHECK_FALSE(r4.value().last_receive_ns().value().has_value());
+}
+
 TEST(LogWire, DamagedIndexIsAnErrorNotAWrongSeek) {
     std::vector<std::uint64_t> offsets;
     testkit::LogBytes log = indexed_log(10, false, &offsets);

@@ -78,6 +78,12 @@ class LogReader {
     // headers and skipping payloads. Receive times are taken as non-decreasing (the
     // recorders write records as they arrive).
     [[nodiscard]] Result<SeekResult, LogError> seek_to_time(std::int64_t t_ns);
+    // The receive time of the last record before the index (the end of a replay's
+    // timeline); nullopt for a log without records. With an index, one header is read
+    // and the reading position stays; without one, every header after the reading
+    // position is read and the reader is at the end afterwards. A log cut short gives
+    // the last whole record's time.
+    [[nodiscard]] Result<std::optional<std::int64_t>, LogError> last_receive_ns();
     // Byte offset (uncompressed) of the next record.
     [[nodiscard]] std::uint64_t offset() const { return pending_ ? pending_->at : offset_; }
     [[nodiscard]] bool compressed() const { return source_->compressed(); }
