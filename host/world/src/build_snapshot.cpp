@@ -55,6 +55,21 @@ std::optional<Eigen::Vector2d> point(const TeamFrame& frame, const std::optional
     return frame.point(*p);
 }
 
+Detections detections(const vision::DetectionFrame& d, const TeamFrame& frame, vision::TeamColor our_color) {
+    Detections out;
+    out.camera_id = d.camera_id;
+    out.frame_number = d.frame_number;
+    out.t_capture_s = d.t_capture_s;
+    out.balls.reserve(d.balls.size());
+    for (const vision::BallObservation& b : d.balls) out.balls.push_back({frame.point(b.pos_m), b.confidence});
+    for (const vision::RobotObservation& r : d.robots) {
+        DetectedRobot seen{r.id, frame.point(r.pos_m), std::nullopt, r.confidence};
+        if (r.has_theta) seen.theta_rad = frame.angle(r.theta_rad);
+        (r.team == our_color ? out.ours : out.theirs).push_back(seen);
+    }
+    return out;
+}
+
 }  // namespace
 
 bool our_goal_on_positive_x(const SnapshotInputs& in) {
@@ -109,6 +124,7 @@ Snapshot build_snapshot(const SnapshotInputs& in) {
     s.ball_models = in.ball_models;
     s.vision_source = in.vision_source;
     s.telemetry = telemetry(in.telemetry, in.receive_ns);
+    if (in.detection != nullptr) s.detections = detections(*in.detection, frame, in.our_color);
     return s;
 }
 

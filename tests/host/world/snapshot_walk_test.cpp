@@ -162,6 +162,12 @@ world::Snapshot full_snapshot() {
     t.receive_ns = 1'700'000'000'100'000'000;
     t.age_s = 0.023;
     s.telemetry = {t};
+    s.detections.camera_id = 3;
+    s.detections.frame_number = 77;
+    s.detections.t_capture_s = 12.2;
+    s.detections.balls = {{{1.45, -0.24}, 0.9}};
+    s.detections.ours = {{1, {-2.01, 0.5}, 0.31, 0.8}};
+    s.detections.theirs = {{0, {2.01, 0.49}, -0.1, 0.7}};
     return s;
 }
 
@@ -302,7 +308,8 @@ TEST(SnapshotWalk, JsonNamesEveryFieldTheWalkVisits) {
     CHECK(json.find("\"stage_time_left_us\":-3000000000") != std::string::npos);
     CHECK(json.find("\"kicker_state\":\"armed\"") != std::string::npos);
     CHECK(json.find("\"wheel_speed_radps\":[1,2,3,4]") != std::string::npos);
-    CHECK(json.ends_with("\"age_s\":0.023}]}"));
+    CHECK(json.find("\"age_s\":0.023}]") != std::string::npos);
+    CHECK(json.ends_with("\"theirs\":[{\"id\":0,\"pos_m\":[2.01,0.49],\"theta_rad\":-0.1,\"confidence\":0.7}]}}"));
     CHECK(json.find("\"shape\":\"LeftGoalLine\"") != std::string::npos);
     CHECK(json.find("\"position_m\":[1,2,4]") != std::string::npos);
     CHECK(json.find("\"vision_source\":\"grsim\"") != std::string::npos);

@@ -35,6 +35,7 @@ struct SnapshotInputs {
     // The field markings rotated into the team frame, for a flipped snapshot (computed once
     // per geometry by the caller); null: computed here.
     std::shared_ptr<const vision::FieldMarkings> flipped_markings;
+    const vision::DetectionFrame* detection = nullptr;  // the camera frame; null: none
 };
 
 // The referee's game events in the team frame.

@@ -53,6 +53,29 @@ struct RobotTelemetry {
     double age_s = 0.0;           // snapshot receive_ns - receive_ns
 };
 
+// What the camera of this frame saw, before tracking, in the team frame: the view draws
+// these as faint marks beside the tracked objects.
+struct DetectedBall {
+    Eigen::Vector2d pos_m{0.0, 0.0};
+    double confidence = 0.0;
+};
+
+struct DetectedRobot {
+    std::uint8_t id = 0;
+    Eigen::Vector2d pos_m{0.0, 0.0};
+    std::optional<double> theta_rad;  // SSL-Vision may not send one
+    double confidence = 0.0;
+};
+
+struct Detections {
+    std::uint32_t camera_id = 0;
+    std::uint32_t frame_number = 0;
+    double t_capture_s = 0.0;  // vision clock
+    std::vector<DetectedBall> balls;
+    std::vector<DetectedRobot> ours;  // as detected, in the camera's order
+    std::vector<DetectedRobot> theirs;
+};
+
 // A game event in the team frame: why play stopped, who, where. See
 // referee::GameEvent for what each field holds per event type.
 struct GameEvent {
@@ -98,6 +121,7 @@ struct Snapshot {
     std::optional<vision::BallModels> ball_models;
     vision::VisionSource vision_source = vision::VisionSource::Unknown;
     std::vector<RobotTelemetry> telemetry;  // ours that have reported, sorted by id (seen by vision or not)
+    Detections detections;                  // the camera frame this snapshot was made from
 };
 
 }  // namespace rd::world

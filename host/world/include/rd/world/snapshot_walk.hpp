@@ -377,6 +377,45 @@ struct Fields<RobotTelemetry> {
 };
 
 template <>
+struct Fields<DetectedBall> {
+    static constexpr bool kStruct = true;
+    template <typename V, typename S>
+    static void walk(V& v, S& s) {
+        auto& [pos_m, confidence] = s;
+        visit(v, "pos_m", pos_m);
+        visit(v, "confidence", confidence);
+    }
+};
+
+template <>
+struct Fields<DetectedRobot> {
+    static constexpr bool kStruct = true;
+    template <typename V, typename S>
+    static void walk(V& v, S& s) {
+        auto& [id, pos_m, theta_rad, confidence] = s;
+        visit(v, "id", id);
+        visit(v, "pos_m", pos_m);
+        visit(v, "theta_rad", theta_rad);
+        visit(v, "confidence", confidence);
+    }
+};
+
+template <>
+struct Fields<Detections> {
+    static constexpr bool kStruct = true;
+    template <typename V, typename S>
+    static void walk(V& v, S& s) {
+        auto& [camera_id, frame_number, t_capture_s, balls, ours, theirs] = s;
+        visit(v, "camera_id", camera_id);
+        visit(v, "frame_number", frame_number);
+        visit(v, "t_capture_s", t_capture_s);
+        visit(v, "balls", balls);
+        visit(v, "ours", ours);
+        visit(v, "theirs", theirs);
+    }
+};
+
+template <>
 struct Fields<GameEvent> {
     static constexpr bool kStruct = true;
     template <typename V, typename S>
@@ -421,7 +460,7 @@ struct Fields<Snapshot> {
     template <typename V, typename S>
     static void walk(V& v, S& s) {
         auto& [sequence, receive_ns, t_capture_s, t_s, our_color, flipped, ball, ours, theirs, field, referee, cameras,
-               ball_models, vision_source, telemetry] = s;
+               ball_models, vision_source, telemetry, detections] = s;
         visit(v, "sequence", sequence);
         visit(v, "receive_ns", receive_ns);
         visit(v, "t_capture_s", t_capture_s);
@@ -437,6 +476,7 @@ struct Fields<Snapshot> {
         visit(v, "ball_models", ball_models);
         visit(v, "vision_source", vision_source);
         visit(v, "telemetry", telemetry);
+        visit(v, "detections", detections);
     }
 };
 
