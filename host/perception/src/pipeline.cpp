@@ -57,6 +57,7 @@ std::shared_ptr<const world::Snapshot> Pipeline::on_vision(std::int64_t receive_
     in.vision_source = vision_source_;
     in.telemetry = telemetry_;
     in.flipped_markings = flipped_markings_;
+    in.detection = &frame;
     ++stats_.snapshots;
     return std::make_shared<const world::Snapshot>(world::build_snapshot(in));
 }
@@ -95,6 +96,13 @@ void Pipeline::on_commands(std::int64_t sent_ns, const codec::CommandFrame& sent
         const tracker::SentCommand s{t_sent_s, c.vx_mps, c.vy_mps, c.omega_radps};
         if (!commands_.record(c.robot_id, s)) ++stats_.commands_refused;
     }
+}
+
+void Pipeline::set_our_color(vision::TeamColor color) {
+    if (color == config_.our_color) return;
+    config_.our_color = color;
+    // The commands sent were for the other colour's robots: they must not move these.
+    commands_ = tracker::CommandHistory{};
 }
 
 void Pipeline::on_telemetry(std::int64_t receive_ns, const codec::Telemetry& telemetry) {

@@ -53,6 +53,10 @@ class Pipeline {
     // A telemetry frame from one of our robots; the newest per robot goes into every snapshot.
     void on_telemetry(std::int64_t receive_ns, const codec::Telemetry& telemetry);
 
+    // Our team colour from the next snapshot on (the view's setting). Call between packets.
+    void set_our_color(vision::TeamColor color);
+    [[nodiscard]] vision::TeamColor our_color() const { return config_.our_color; }
+
     [[nodiscard]] const PipelineStats& stats() const { return stats_; }
     [[nodiscard]] const tracker::Tracker& tracker() const { return tracker_; }
 

@@ -37,6 +37,7 @@ class Engine final : public Controller {
 
     // Lock a play by name (nullopt: unlock); an unknown name is refused.
     [[nodiscard]] Result<Ok, int> force_play(const std::optional<std::string>& name) { return selector_.force(name); }
+    [[nodiscard]] const std::optional<std::string>& forced_play() const { return selector_.forced(); }
     void set_max_robots(std::size_t n) { config_.max_robots = n; }
     [[nodiscard]] const SoccerConfig& config() const { return config_; }
 
