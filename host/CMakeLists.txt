@@ -32,7 +32,10 @@ rd_target_defaults(rd_plan)
 
 add_subdirectory(robot)
 
+# The web view (`--view`).
+add_subdirectory(view)
+
 add_executable(rd app/main.cpp app/link_demo.cpp app/link_tty.cpp app/perception_cmds.cpp app/playbook_cmds.cpp
-                  app/robot_cmd.cpp app/controllers.cpp)
-target_link_libraries(rd PRIVATE rd_radio rd_robot_desk rd_loop rd_config rd_plan rd_soccer CLI11::CLI11 fmt::fmt)
+                  app/robot_cmd.cpp app/controllers.cpp app/view_setup.cpp)
+target_link_libraries(rd PRIVATE rd_radio rd_robot_desk rd_loop rd_config rd_plan rd_soccer rd_view CLI11::CLI11 fmt::fmt)
 rd_target_defaults(rd)

@@ -1,0 +1,161 @@
+// The page: frames from the host (Server-Sent Events), drawn on every animation frame;
+// settings back to the host (POST /api/settings). window.rdView is for people at the
+// console and for the browser tests: the latest frame, frames and draws counted, where a
+// field point is on the page.
+"use strict";
+
+const canvas = document.getElementById("field");
+const ctx = canvas.getContext("2d");
+const camera = new Camera(canvas);
+const $ = (id) => document.getElementById(id);
+
+const plots = {
+  velocity: new Plot($("plot_velocity"), "velocity, robot frame", "m/s", [
+    { name: "cmd vx", color: "#ffd400" }, { name: "meas vx", color: "#ffd400", dash: [4, 3] },
+    { name: "cmd vy", color: "#00e5ff" }, { name: "meas vy", color: "#00e5ff", dash: [4, 3] }], 5),
+  capacitor: new Plot($("plot_capacitor"), "capacitor", "V", [{ name: "capacitor", color: "#ff7a00" }], 10),
+  ball: new Plot($("plot_ball"), "ball speed", "m/s", [{ name: "speed", color: "#ff7a00" }], 10),
+};
+
+const state = { frame: null, messages: 0, draws: 0, drawMs: 0, fps: 0, selected: null, lastSeq: null, connected: false };
+window.rdView = {
+  state, camera,
+  // Page (CSS pixel) coordinates of a team-frame point, for a test's screenshot.
+  pagePoint(x, y) {
+    const [px, py] = camera.toScreen(x, y), r = canvas.getBoundingClientRect();
+    return [r.left + px * r.width / canvas.width, r.top + py * r.height / canvas.height];
+  },
+};
+
+function send(settings) {
+  return fetch("/api/settings", { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(settings) })
+    .then((r) => r.json().then((body) => { $("refused").textContent = r.ok ? "" : body.error; }))
+    .catch(() => { $("refused").textContent = "the host does not answer"; });
+}
+
+function fmtTime(us) {
+  if (us === null || us === undefined) return "-";
+  const s = Math.round(us / 1e6), m = Math.floor(Math.abs(s) / 60);
+  return `${s < 0 ? "-" : ""}${m}:${String(Math.abs(s) % 60).padStart(2, "0")}`;
+}
+
+function showReferee(s) {
+  const ref = s.referee, msg = ref.last_message;
+  $("referee").textContent = `${ref.game.phase}${ref.game.team ? " (" + ref.game.team + ")" : ""}` +
+    (msg ? ` · ${msg.command} · ${msg.stage} ${fmtTime(msg.stage_time_left_us)}` : "");
+  $("score").textContent = msg ? `${msg.yellow.name || "yellow"} ${msg.yellow.score} : ${msg.blue.score} ${msg.blue.name || "blue"}` : "no referee";
+}
+
+function showStatus(f) {
+  const st = f.status, s = f.snapshot;
+  $("source").textContent = s ? `${st.source} #${s.sequence}` : `${st.source}: no frame yet`;
+  if (s) showReferee(s);
+  const d = f.decision;
+  $("play").textContent = d ? `play ${d.debug.play} (${d.debug.play_reason})` : "no controller";
+  const focused = document.activeElement;
+  if (focused !== $("team_color")) $("team_color").value = st.our_color;
+  if (focused !== $("max_robots")) $("max_robots").value = st.max_robots ? String(st.max_robots) : "";
+  const lock = $("play_lock");
+  if (lock.options.length !== st.plays.length + 1) {
+    lock.length = 1;
+    for (const p of st.plays) lock.add(new Option(p, p));
+  }
+  if (focused !== lock) lock.value = st.play_lock || "";
+  if (st.last_refused) $("refused").textContent = st.last_refused;
+  const tl = f.timeline;
+  $("playback").hidden = !tl;
+  if (tl) {
+    const bar = $("timeline");
+    bar.max = String(tl.end_s || 1);
+    if (focused !== bar) bar.value = String(tl.t_s);
+    $("time").textContent = `${tl.t_s.toFixed(2)} / ${tl.end_s.toFixed(2)} s${tl.paused ? " paused" : ""}${tl.at_end ? " (end)" : ""}`;
+  }
+}
+
+function showRobot(f) {
+  const sel = $("robot_id"), ids = f.snapshot.ours.map((r) => r.id);
+  for (const t of f.snapshot.telemetry) if (!ids.includes(t.id)) ids.push(t.id);
+  ids.sort((a, b) => a - b);
+  if (sel.options.length !== ids.length || [...sel.options].some((o, i) => Number(o.value) !== ids[i])) {
+    const keep = sel.value;
+    sel.length = 0;
+    for (const id of ids) sel.add(new Option(String(id), String(id)));
+    if (ids.includes(Number(keep))) sel.value = keep;
+  }
+  const id = sel.value === "" ? null : Number(sel.value);
+  if (id !== state.selected) { state.selected = id; plots.velocity.clear(); plots.capacitor.clear(); }
+  if (id === null) return;
+  const t = f.snapshot.t_s;
+  const robot = f.snapshot.ours.find((r) => r.id === id);
+  const cmd = f.decision ? f.decision.commands.find((c) => c.robot_id === id) : null;
+  let mx = null, my = null;
+  if (robot && robot.vel_mps) {  // measured (tracker), into the robot's frame
+    const c = Math.cos(robot.theta_rad), s = Math.sin(robot.theta_rad);
+    mx = c * robot.vel_mps[0] + s * robot.vel_mps[1]; my = -s * robot.vel_mps[0] + c * robot.vel_mps[1];
+  }
+  plots.velocity.add(t, [cmd ? cmd.vx_mps : null, mx, cmd ? cmd.vy_mps : null, my]);
+  const tel = f.snapshot.telemetry.find((x) => x.id === id);
+  plots.capacitor.add(t, [tel ? tel.capacitor_V : null]);
+  const rows = tel ? [["capacitor", `${tel.capacitor_V.toFixed(1)} V`], ["battery", `${tel.battery_V.toFixed(2)} V`],
+    ["ball sensed", tel.ball_sensed ? "yes" : "no"], ["kicker", tel.kicker_state], ["faults", `0x${tel.faults.toString(16)}`],
+    ["link", `${Math.round(tel.link_quality * 100)} %`], ["age", `${(tel.age_s * 1000).toFixed(0)} ms`]] : [["telemetry", "none"]];
+  const role = f.decision ? f.decision.debug.robots.find((r) => r.id === id) : null;
+  if (role) rows.unshift(["role", `${role.role || "-"} / ${role.skill}`]);
+  $("telemetry").innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td>${v}</td></tr>`).join("");
+}
+
+function onFrame(f) {
+  state.frame = f; state.messages += 1;
+  showStatus(f);
+  if (!f.snapshot) return;
+  showRobot(f);
+  const b = f.snapshot.ball;
+  plots.ball.add(f.snapshot.t_s, [b ? Math.hypot(b.vel_mps[0], b.vel_mps[1]) : null]);
+}
+
+// Frames per second the page keeps, counted over each second of animation frames.
+let fpsStart = performance.now(), fpsCount = 0;
+function animate(now) {
+  if (state.frame && state.frame.snapshot) {
+    const t0 = performance.now();
+    drawFrame(ctx, camera, state.frame);
+    for (const p of Object.values(plots)) p.draw();
+    state.drawMs = 0.9 * state.drawMs + 0.1 * (performance.now() - t0);
+    state.draws += 1;
+  }
+  fpsCount += 1;
+  if (now - fpsStart >= 1000) { state.fps = fpsCount * 1000 / (now - fpsStart); fpsCount = 0; fpsStart = now; }
+  requestAnimationFrame(animate);
+}
+requestAnimationFrame(animate);
+
+const events = new EventSource("/events");
+events.onopen = () => { state.connected = true; $("link").textContent = "live"; $("link").className = "good"; };
+events.onerror = () => { state.connected = false; $("link").textContent = "reconnecting"; $("link").className = "bad"; };
+events.onmessage = (e) => onFrame(JSON.parse(e.data));
+
+// Settings.
+$("team_color").onchange = (e) => send({ team_color: e.target.value });
+$("max_robots").onchange = (e) => send({ max_robots: Number(e.target.value) });
+$("play_lock").onchange = (e) => send({ play_lock: e.target.value || null });
+$("pause").onclick = () => send({ playback: "pause" });
+$("resume").onclick = () => send({ playback: "resume" });
+$("step").onclick = () => send({ playback: "step" });
+$("timeline").onchange = (e) => send({ seek_s: Number(e.target.value) });
+$("flip").onchange = (e) => { camera.flip = e.target.checked; };
+$("reset_view").onclick = () => camera.reset();
+
+// Zoom (wheel, round the pointer) and pan (drag).
+canvas.addEventListener("wheel", (e) => {
+  e.preventDefault();
+  const r = canvas.getBoundingClientRect();
+  camera.zoomAt((e.clientX - r.left) * canvas.width / r.width, (e.clientY - r.top) * canvas.height / r.height, Math.exp(-e.deltaY * 0.001));
+}, { passive: false });
+let drag = null;
+canvas.addEventListener("mousedown", (e) => { drag = [e.clientX, e.clientY]; canvas.style.cursor = "grabbing"; });
+window.addEventListener("mouseup", () => { drag = null; canvas.style.cursor = "grab"; });
+window.addEventListener("mousemove", (e) => {
+  if (!drag) return;
+  camera.panX += e.clientX - drag[0]; camera.panY += e.clientY - drag[1];
+  drag = [e.clientX, e.clientY];
+});
