@@ -16,6 +16,8 @@ class EngineController final : public soccer::Controller {
         engine_.set_max_robots(max_robots);
     }
     [[nodiscard]] soccer::Decision tick(const world::Snapshot& snapshot) override { return engine_.tick(snapshot); }
+    [[nodiscard]] soccer::Engine& engine() { return engine_; }
+    [[nodiscard]] const soccer::Playbook& book() const { return book_; }
 
    private:
     soccer::Playbook book_;
@@ -25,7 +27,7 @@ class EngineController final : public soccer::Controller {
 }  // namespace
 
 std::unique_ptr<soccer::Controller> make_controller(std::string_view name, const config::HostConfig& host,
-                                                    std::string& error) {
+                                                    std::string& error, ControllerHandles* handles) {
     if (name == "chase") {
         loop::ChaseConfig c;
         c.v_max_mps = std::min(c.v_max_mps, host.robot.v_max_mps);
@@ -38,7 +40,12 @@ std::unique_ptr<soccer::Controller> make_controller(std::string_view name, const
         // A play file with a mistake is not played quietly without: say so and stop.
         for (const auto& e : book.errors) error += (error.empty() ? "" : "\n") + e.to_string();
         if (!error.empty()) return nullptr;
-        return std::make_unique<EngineController>(std::move(book), static_cast<std::size_t>(host.soccer.max_robots));
+        auto c = std::make_unique<EngineController>(std::move(book), static_cast<std::size_t>(host.soccer.max_robots));
+        if (handles != nullptr) {
+            handles->engine = &c->engine();
+            for (const auto& play : c->book().plays) handles->plays.push_back(play.name);
+        }
+        return c;
     }
     error = "no controller named '" + std::string(name) + "' (engine, chase)";
     return nullptr;

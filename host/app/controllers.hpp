@@ -5,14 +5,24 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rd/config/host_config.hpp"
 #include "rd/soccer/decision.hpp"
+#include "rd/soccer/engine.hpp"
 
 namespace rd::app {
 
+// What the view may set on a controller made here: the engine (null for the stand-in)
+// and the names of its plays.
+struct ControllerHandles {
+    soccer::Engine* engine = nullptr;
+    std::vector<std::string> plays;
+};
+
 // Null, with `error` set (every error of the play book, one a line), when it cannot be made.
 [[nodiscard]] std::unique_ptr<soccer::Controller> make_controller(std::string_view name, const config::HostConfig& host,
-                                                                  std::string& error);
+                                                                  std::string& error,
+                                                                  ControllerHandles* handles = nullptr);
 
 }  // namespace rd::app

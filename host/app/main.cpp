@@ -67,6 +67,13 @@ int main(int argc, char** argv) {
         cmd->add_option("--playbook", soccer.playbook, "The play book's folder (overrides [soccer] playbook)");
     };
 
+    const auto add_view = [](CLI::App* cmd, rd::app::ViewFlags& view) {
+        cmd->add_flag("--view", view.enabled,
+                      "Serve the web view (the field, plays, robots, settings); prints its URL");
+        cmd->add_option("--view-address", view.address,
+                        "With --view: HOST:PORT to listen on (default [view] address, 127.0.0.1:8080)");
+    };
+
     rd::app::ReplayOptions replay;
     CLI::App* replay_cmd = app.add_subcommand("replay", "Run a recorded SSL log through the host loop");
     replay_cmd->add_option("FILE", replay.file, "SSL log file (gzip or plain)")->required();
@@ -81,6 +88,8 @@ int main(int argc, char** argv) {
     replay_cmd->add_option("--to", replay.to_s, "Stop SECONDS after the first record")->check(CLI::NonNegativeNumber);
     add_team(replay_cmd, replay.team);
     add_soccer(replay_cmd, replay.soccer);
+    add_view(replay_cmd, replay.view);
+    replay_cmd->add_flag("--paused", replay.view.paused, "With --view: hold at the start until the page says play");
 
     rd::app::PerceiveOptions live;
     CLI::App* perceive =
@@ -97,6 +106,7 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     add_team(perceive, live.team);
     add_soccer(perceive, live.soccer);
+    add_view(perceive, live.view);
 
     CLI::App* config_cmd =
         app.add_subcommand("config", "Check the configuration (--config FILE) and print it, every key with its unit");

@@ -16,8 +16,10 @@
 #include "rd/loop/run.hpp"
 #include "rd/loop/settings.hpp"
 #include "rd/loop/udp_source.hpp"
+#include "rd/view/view_link.hpp"
 #include "rd/world/snapshot_json.hpp"
 #include "rd/world/world_store.hpp"
+#include "view_setup.hpp"
 
 namespace rd::app {
 
@@ -52,15 +54,16 @@ void print_commands(const loop::LoopStats& st, std::string_view controller) {
 }
 
 std::unique_ptr<soccer::Controller> controller_for(const SoccerOptions& soccer, const config::HostConfig& host,
-                                                   std::string_view command) {
+                                                   std::string_view command, ControllerHandles* handles) {
     if (!soccer.enabled) return nullptr;
     std::string error;
-    auto c = make_controller(soccer.controller, host, error);
+    auto c = make_controller(soccer.controller, host, error, handles);
     if (!c) fmt::print(stderr, "rd {}: {}\n", command, error);
     return c;
 }
 
-constexpr std::int64_t kMaxWaitNs = 3'600'000'000'000;  // an hour: longer than any match
+constexpr std::int64_t kMaxWaitNs = 3'600'000'000'000;      // an hour: longer than any match
+constexpr auto kHoldPoll = std::chrono::milliseconds(100);  // a held replay looks for Ctrl-C this often
 
 volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT; the only way a signal may talk to us
 void on_sigint(int) { g_stop = 1; }
@@ -100,6 +103,40 @@ int print_batches(const loop::LogSourceStats& s, const loop::LoopStats& st, std:
     return st.batches_differed + st.batches_unrecorded + st.recorded_only == 0 ? 0 : 3;
 }
 
+// The log, opened for reading from its first record.
+std::optional<log::LogReader> open_log(const std::string& file, bool warn) {
+    auto source = log::open_file_source(file);
+    if (!source) {
+        fmt::print(stderr, "rd replay: {}\n", source.message());
+        return std::nullopt;
+    }
+    if (const auto warning = log::compression_mismatch(file, *source.value()); warning && warn) {
+        fmt::print(stderr, "rd replay: warning: {} (read by its content)\n", *warning);
+    }
+    auto reader = log::LogReader::open(std::move(source.value()));
+    if (!reader) {
+        fmt::print(stderr, "rd replay: {}: {}\n", file, reader.message());
+        return std::nullopt;
+    }
+    return std::move(reader.value());
+}
+
+// The log's first record's receive time and its length in seconds, for the view's
+// timeline (read with a reader of its own: without an index it reads to the end).
+struct LogSpan {
+    bool known = false;
+    std::int64_t first_ns = 0;
+    double length_s = 0.0;
+};
+LogSpan timeline_of(const std::string& file) {
+    auto reader = open_log(file, false);
+    if (!reader) return {};
+    const auto first = reader->first_receive_ns();
+    const auto last = reader->last_receive_ns();
+    if (!first || !first.value() || !last || !last.value()) return {};
+    return {true, *first.value(), static_cast<double>(*last.value() - *first.value()) * 1e-9};
+}
+
 }  // namespace
 
 void apply(const SoccerOptions& soccer, config::HostConfig& host) {
@@ -124,41 +161,48 @@ void apply(const PerceiveOptions& o, config::HostConfig& host) {
 int run_replay(const ReplayOptions& options, config::HostConfig host) {
     apply(options.team, host);
     apply(options.soccer, host);
-    const auto controller = controller_for(options.soccer, host, "replay");
+    ControllerHandles handles;
+    const auto controller = controller_for(options.soccer, host, "replay", &handles);
     if (options.soccer.enabled && !controller) return 2;
-    auto file = log::open_file_source(options.file);
-    if (!file) {
-        fmt::print(stderr, "rd replay: {}\n", file.message());
-        return 1;
-    }
-    if (const auto warning = log::compression_mismatch(options.file, *file.value())) {
-        fmt::print(stderr, "rd replay: warning: {} (read by its content)\n", *warning);
-    }
-    auto reader = log::LogReader::open(std::move(file.value()));
-    if (!reader) {
-        fmt::print(stderr, "rd replay: {}: {}\n", options.file, reader.message());
-        return 1;
-    }
-    const auto window = position(reader.value(), options);
+    auto reader = open_log(options.file, true);
+    if (!reader) return 1;
+    const auto window = position(*reader, options);
     if (!window) {
         fmt::print(stderr, "rd replay: {}: {}\n", options.file, window.message());
         return 1;
     }
+    std::unique_ptr<view::ViewServer> server;
+    if (options.view.enabled && !(server = start_view(options.view, host, "replay"))) return 1;
     loop::ManualClock clock;  // the log's receive times
-    loop::LogSource source(reader.value(), &clock, window.value());
+    std::optional<loop::LogSource> source(std::in_place, *reader, &clock, window.value());
     perception::Pipeline pipeline(loop::pipeline_config(host));
     loop::InProcessSink sink(1);  // the batches are digested, not sent
     loop::LoopHooks hooks;
     if (options.print) hooks.on_snapshot = print_snapshot;
     if (options.json) hooks.on_snapshot = [](const world::Snapshot& s) { fmt::print("{}\n", world::to_json(s)); };
-    loop::HostLoop host_loop({pipeline, clock, controller.get(), &sink}, loop::loop_config(host), hooks);
+    world::WorldStore store;
+    view::Playback playback(options.view.paused);
+    std::optional<view::ViewLink> link;
+    const LogSpan timeline = server ? timeline_of(options.file) : LogSpan{};
+    if (server) {
+        link.emplace(*server, "replay", view::ViewTargets{&pipeline, handles.engine, &playback, handles.plays}, store);
+        if (timeline.known) link->set_timeline(timeline.first_ns, timeline.length_s);
+        hooks = link->hooks(hooks);
+        std::signal(SIGINT, on_sigint);
+    }
+    loop::HostLoop host_loop({pipeline, clock, controller.get(), &sink, nullptr, &store}, loop::loop_config(host),
+                             hooks);
 
     loop::RunOptions run;
     std::optional<std::int64_t> first_ns;
-    const auto start = std::chrono::steady_clock::now();
-    if (options.realtime) {
+    auto start = std::chrono::steady_clock::now();
+    const auto run_start = start;
+    if (options.realtime || server) {
         run.before_step = [&](const loop::Packet& p) {
-            if (!first_ns) first_ns = p.receive_ns;
+            if (!first_ns) {
+                first_ns = p.receive_ns;
+                start = std::chrono::steady_clock::now();
+            }
             // Pacing only: the loop sees the recorded times either way, so output is identical.
             // A time before the first is not waited for, none for more than an hour (hostile logs).
             std::int64_t after = 0;
@@ -166,11 +210,57 @@ int run_replay(const ReplayOptions& options, config::HostConfig host) {
             std::this_thread::sleep_until(start + std::chrono::nanoseconds(std::min<std::int64_t>(after, kMaxWaitNs)));
         };
     }
+    // The view's playback: held while paused (pacing starts again after), out of the run for a seek.
+    std::optional<double> seek_to;
+    const auto wait_for_page = [&] {
+        server->wait_for_request(kHoldPoll);
+        link->apply_requests();
+    };
+    if (link) {
+        run.keep_going = [&] {
+            link->apply_requests();
+            bool held = false;
+            for (; playback.holding() && g_stop == 0; held = true) wait_for_page();
+            if (held) first_ns.reset();
+            seek_to = playback.take_seek();
+            return !seek_to && g_stop == 0;
+        };
+    }
     // A cut or damaged log ends the run with an error; what it held is summarised below.
-    (void)loop::run(source, host_loop, run);
-    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (;;) {
+        const auto outcome = loop::run(*source, host_loop, run);
+        if (!link || g_stop != 0 || !outcome) break;
+        if (!seek_to) {  // the end: a page may still seek back
+            link->set_at_end(true);
+            while (!seek_to && g_stop == 0) {
+                wait_for_page();
+                seek_to = playback.take_seek();
+            }
+            link->set_at_end(false);
+            if (!seek_to) break;
+        }
+        // From the start again (a gzip log cannot seek back), forward to the place, with a
+        // fresh pipeline (its tracks were for another time), our colour kept.
+        source.reset();
+        reader = open_log(options.file, false);
+        if (!reader) return 1;
+        if (timeline.known) {
+            if (auto r = reader->seek_to_time(timeline.first_ns + static_cast<std::int64_t>(*seek_to * 1e9)); !r) {
+                fmt::print(stderr, "rd replay: {}: {}\n", options.file, r.message());
+                return 1;
+            }
+        }
+        const auto color = pipeline.our_color();
+        pipeline = perception::Pipeline(loop::pipeline_config(host));
+        pipeline.set_our_color(color);
+        source.emplace(*reader, &clock, window.value());
+        first_ns.reset();
+        seek_to.reset();
+        if (playback.paused()) playback.step();  // held: show the frame at the new place
+    }
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
     print_stats(pipeline.stats());
-    const auto& s = source.stats();
+    const auto& s = source->stats();
     const auto& st = host_loop.stats();
     const std::uint64_t index_records = s.index_entries ? 1 : 0;
     fmt::print("records {} (vision {}, referee {}, other {}), snapshots {}, digest {:016x}\n", s.records, s.vision,
@@ -194,7 +284,8 @@ int run_replay(const ReplayOptions& options, config::HostConfig host) {
 int run_perceive(const PerceiveOptions& options, config::HostConfig host) {
     apply(options, host);
     apply(options.soccer, host);
-    const auto controller = controller_for(options.soccer, host, "perceive");
+    ControllerHandles handles;
+    const auto controller = controller_for(options.soccer, host, "perceive", &handles);
     if (options.soccer.enabled && !controller) return 2;
     const auto& net = host.network;
     auto vision_rx = vision::UdpReceiver::open({net.vision_group, net.vision_port, net.interface_ip});
@@ -222,11 +313,16 @@ int run_perceive(const PerceiveOptions& options, config::HostConfig host) {
     loop::WallClock clock;
     loop::UdpSource source(vision_rx.value(), referee_rx.value(), clock);
     perception::Pipeline pipeline(loop::pipeline_config(host));
-    world::WorldStore store;  // where the view will read from
+    world::WorldStore store;  // where the view reads from
+    std::unique_ptr<view::ViewServer> server;
+    if (options.view.enabled && !(server = start_view(options.view, host, "perceive"))) return 1;
+    std::optional<view::ViewLink> link;
+    if (server)
+        link.emplace(*server, "perceive", view::ViewTargets{&pipeline, handles.engine, nullptr, handles.plays}, store);
     // No radio transport yet: batches stay in process (the newest few are kept).
     loop::InProcessSink sink(16);
     loop::HostLoop host_loop({pipeline, clock, controller.get(), &sink, recorder ? &*recorder : nullptr, &store},
-                             loop::loop_config(host));
+                             loop::loop_config(host), link ? link->hooks() : loop::LoopHooks{});
 
     const auto start = std::chrono::steady_clock::now();
     auto next_status = start + std::chrono::seconds(1);
@@ -235,6 +331,7 @@ int run_perceive(const PerceiveOptions& options, config::HostConfig host) {
     run.keep_going = [&] {
         const auto now = std::chrono::steady_clock::now();
         if (g_stop != 0) return false;
+        if (link) link->apply_requests();
         if (options.duration_s > 0.0 && now - start >= std::chrono::duration<double>(options.duration_s)) return false;
         if (now >= next_status) {
             print_stats(pipeline.stats());

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rd/config/host_config.hpp"
+#include "view_setup.hpp"
 
 namespace rd::app {
 
@@ -33,6 +34,7 @@ struct ReplayOptions {
     std::optional<double> to_s;
     TeamOptions team;
     SoccerOptions soccer;
+    ViewFlags view;  // with --view: paced in real time, and held at the end until Ctrl-C
 };
 
 struct PerceiveOptions {
@@ -45,6 +47,7 @@ struct PerceiveOptions {
     double duration_s = 0.0;  // 0: until interrupted
     TeamOptions team;
     SoccerOptions soccer;
+    ViewFlags view;
 };
 
 void apply(const SoccerOptions& soccer, config::HostConfig& host);
