@@ -52,6 +52,7 @@ rd_add_cpputest(shared_tests GROUPS
     ByteIo Crc16 FixedPoint CommandFrame TelemetryFrame BenchFrames FutabaModemTx FutabaModemRx FutabaModemSide GoldenVectors)
 
 add_subdirectory(host)
+add_subdirectory(view)
 add_subdirectory(firmware)
 add_subdirectory(boards)
 

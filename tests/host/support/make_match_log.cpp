@@ -2,14 +2,18 @@
 // geometry every 3 s (as SSL-Vision repeats it), and referee packets (STOP with a
 // game event, then FORCE_START halfway); ends with the index record unless told not
 // to. gzip if FILE ends in .gz. Deterministic. Generated a second at a time, so an
-// hour-long log needs no more memory than a short one.
+// hour-long log needs no more memory than a short one. --place adds a robot standing
+// still (vision frame, metres, heading 0; repeatable); --alone leaves out the match
+// scene (only the placed robots and a ball lying at the centre).
 //   make_match_log FILE SECONDS [--rate HZ] [--referee-rate HZ] [--no-index]
+//                  [--place yellow|blue,ID,X,Y]... [--alone]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "rd/log/log_writer.hpp"
 #include "rd/referee/referee_message.hpp"
@@ -26,7 +30,22 @@ struct Args {
     double camera_hz = 60.0;
     double referee_hz = 10.0;
     bool index = true;
+    bool alone = false;
+    std::vector<testkit::TrueRobot> placed;
 };
+
+bool parse_place(const char* text, testkit::TrueRobot& r) {
+    char color[8] = {};
+    unsigned id = 0;
+    double x = 0.0;
+    double y = 0.0;
+    if (std::sscanf(text, "%7[a-z],%u,%lf,%lf", color, &id, &x, &y) != 4 || id > 15) return false;
+    if (std::strcmp(color, "yellow") != 0 && std::strcmp(color, "blue") != 0) return false;
+    r.team = color[0] == 'b' ? vision::TeamColor::Blue : vision::TeamColor::Yellow;
+    r.id = static_cast<std::uint8_t>(id);
+    r.pos_m = Eigen::Vector2d(x, y);
+    return std::abs(x) <= 7.0 && std::abs(y) <= 5.5;
+}
 
 bool parse(int argc, char** argv, Args& a) {
     if (argc < 3) return false;
@@ -39,6 +58,12 @@ bool parse(int argc, char** argv, Args& a) {
             a.camera_hz = std::strtod(argv[++i], nullptr);
         } else if (std::strcmp(argv[i], "--referee-rate") == 0 && i + 1 < argc) {
             a.referee_hz = std::strtod(argv[++i], nullptr);
+        } else if (std::strcmp(argv[i], "--place") == 0 && i + 1 < argc) {
+            testkit::TrueRobot r;
+            if (!parse_place(argv[++i], r)) return false;
+            a.placed.push_back(r);
+        } else if (std::strcmp(argv[i], "--alone") == 0) {
+            a.alone = true;
         } else {
             return false;
         }
@@ -72,6 +97,7 @@ int main(int argc, char** argv) {
     if (!parse(argc, argv, args)) {
         std::fprintf(stderr,
                      "usage: make_match_log FILE SECONDS [--rate HZ] [--referee-rate HZ] [--no-index]\n"
+                     "                      [--place yellow|blue,ID,X,Y]... [--alone]\n"
                      "  SECONDS in (0, 36000), camera rate in [1, 500] Hz, referee rate in (0, 100] Hz\n");
         return 2;
     }
@@ -95,7 +121,18 @@ int main(int argc, char** argv) {
     for (int second = 0; second < static_cast<int>(std::ceil(args.seconds)) && ok; ++second) {
         sensor.seed = 1 + static_cast<std::uint64_t>(second);
         const double t1 = std::min(args.seconds, second + 1.0);
-        const auto ms = testkit::observe(testkit::match_scene, cameras, sensor, second, t1);
+        const testkit::Scene scene = [&](double t) {
+            testkit::Truth truth;
+            if (args.alone) {
+                truth.ball_m = Eigen::Vector2d(0.0, 0.0);
+                truth.ball_vel_mps = Eigen::Vector2d(0.0, 0.0);
+            } else {
+                truth = testkit::match_scene(t);
+            }
+            truth.robots.insert(truth.robots.end(), args.placed.begin(), args.placed.end());
+            return truth;
+        };
+        const auto ms = testkit::observe(scene, cameras, sensor, second, t1);
         for (const auto& m : ms) {
             if (!ok) break;
             const double t = m.frame.t_sent_s;
