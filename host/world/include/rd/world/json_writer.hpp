@@ -71,6 +71,12 @@ class JsonWriter {
         key(name);
         if constexpr (std::is_same_v<T, double>) {
             number(x);
+        } else if constexpr (std::is_same_v<T, float>) {
+            if (std::isfinite(x)) {
+                chars(x);  // the shortest text that reads back to the same float
+            } else {
+                out_ += "null";
+            }
         } else if constexpr (std::is_same_v<T, bool>) {
             out_ += x ? "true" : "false";
         } else if constexpr (std::is_enum_v<T>) {
