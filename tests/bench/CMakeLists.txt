@@ -28,3 +28,8 @@ rd_target_defaults(motion_bench)
 add_executable(robot_sim_bench robot_sim_bench.cpp)
 target_link_libraries(robot_sim_bench PRIVATE rd_board_sim benchmark::benchmark)
 rd_target_defaults(robot_sim_bench)
+
+add_executable(view_bench view_bench.cpp)
+target_link_libraries(view_bench PRIVATE rd_view rd_perception_testkit benchmark::benchmark PkgConfig::HTTPLIB)
+target_compile_definitions(view_bench PRIVATE RD_PLAYBOOK_DIR="${PROJECT_SOURCE_DIR}/host/playbook")
+rd_target_defaults(view_bench)

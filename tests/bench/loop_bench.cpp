@@ -18,12 +18,11 @@
 #include <cstdio>
 #include <vector>
 
+#include "bench_packets.hpp"
 #include "rd/loop/host_loop.hpp"
 #include "rd/loop/recorder.hpp"
-#include "rd/vision/encode.hpp"
 #include "rd/world/digest.hpp"
 #include "rd/world/snapshot_json.hpp"
-#include "synthetic.hpp"
 
 namespace {
 
@@ -32,17 +31,7 @@ using namespace rd;
 constexpr double kSeconds = 50.0;  // enough frames that times never run backwards
 
 const std::vector<loop::Packet>& packets() {
-    static const std::vector<loop::Packet> all = [] {
-        std::vector<loop::Packet> out;
-        const auto ms = testkit::observe(testkit::match_scene, testkit::quadrant_cameras(), {}, 0.0, kSeconds);
-        for (const auto& m : ms) {
-            vision::VisionPacket p;
-            p.detection = m.frame;
-            out.push_back({static_cast<std::int64_t>((m.frame.t_sent_s + 1000.0) * 1e9), loop::PacketKind::Vision,
-                           vision::encode_vision(p)});
-        }
-        return out;
-    }();
+    static const std::vector<loop::Packet> all = bench::match_packets(kSeconds);
     return all;
 }
 

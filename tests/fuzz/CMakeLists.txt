@@ -68,3 +68,8 @@ rd_add_test(fuzz-perception-seeds COMMAND fuzz_make_seeds ${CMAKE_CURRENT_BINARY
 set_tests_properties(${RD_TEST_PREFIX}fuzz-perception-seeds PROPERTIES FIXTURES_SETUP perception_seeds)
 set_tests_properties(${RD_TEST_PREFIX}fuzz_vision_packet ${RD_TEST_PREFIX}fuzz_log_reader ${RD_TEST_PREFIX}fuzz_referee
                      ${RD_TEST_PREFIX}fuzz_log_seek PROPERTIES FIXTURES_REQUIRED perception_seeds)
+
+# The view's settings from a page, and the message they go back out in.
+rd_add_fuzzer(fuzz_view_request view_request_fuzz.cpp LIBS rd_view MAX_LEN 1024 RUNS 100000)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_view_request.corpus/seed_settings.json
+     "{\"team_color\": \"blue\", \"max_robots\": 3, \"play_lock\": \"defend\", \"playback\": \"step\", \"seek_s\": 2.5}")

@@ -41,6 +41,10 @@ struct ViewServer::Impl {
     bool fresh = false;
     bool wanted = false;  // a page joined: send it the newest frame at once
     bool stopping = false;
+    // The encoder waits for a frame (not in its pause between messages): only then does
+    // publish() wake it, so the host wakes another thread at most max_rate_hz times a
+    // second, and never without a page (a woken thread may take the host's core).
+    bool encoder_waiting = false;
     ViewFrame newest;  // the encoder's (or /api/frame's) last frame
 
     // The pages' side: the newest message, once for all.
@@ -71,7 +75,9 @@ void ViewServer::Impl::encode_loop() {
         ViewFrame frame;
         {
             std::unique_lock lock(in_mutex);
+            encoder_waiting = true;
             in_ready.wait(lock, [&] { return stopping || wanted || (fresh && pages.load() > 0); });
+            encoder_waiting = false;
             if (stopping) return;
             if (fresh) {
                 newest = std::move(incoming);
@@ -227,12 +233,15 @@ const std::string& ViewServer::url() const { return impl_->url; }
 
 void ViewServer::publish(ViewFrame frame) {
     ViewFrame replaced;  // released outside the lock
+    bool wake = false;
     {
         const std::lock_guard lock(impl_->in_mutex);
         replaced = std::exchange(impl_->incoming, std::move(frame));
         impl_->fresh = true;
+        wake = impl_->encoder_waiting && impl_->pages.load() > 0;
+        if (wake) impl_->encoder_waiting = false;
     }
-    impl_->in_ready.notify_one();
+    if (wake) impl_->in_ready.notify_one();
     impl_->published.fetch_add(1, std::memory_order_relaxed);
 }
 
