@@ -141,6 +141,7 @@ LogSpan timeline_of(const std::string& file) {
 
 void apply(const SoccerOptions& soccer, config::HostConfig& host) {
     if (soccer.playbook) host.soccer.playbook = *soccer.playbook;
+    if (soccer.play) host.soccer.play = *soccer.play;
 }
 
 void apply(const TeamOptions& team, config::HostConfig& host) {
