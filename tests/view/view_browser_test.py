@@ -105,12 +105,14 @@ def make_log(args, path, *extra):
 
 def case_page(args, driver):
     log = make_log(args, os.path.join(args.work, "placed.log"), "4", "--alone", "--place", "yellow,3,2.0,1.0",
-                   "--place", "blue,5,-3.0,-2.0")
+                   "--place", "blue,5,-3.0,-2.0", "--telemetry", "200")
     rd = Rd([args.rd, "replay", log], args.work, "page")
     try:
         driver.get(rd.url)
-        f = wait_for("a frame with robot 3 tracked",
-                     lambda: (lambda f: f if f and any(r["id"] == 3 for r in f["snapshot"]["ours"]) else None)(frame(driver)))
+        f = wait_for("a frame with robot 3 tracked and its telemetry",
+                     lambda: (lambda f: f if f and any(r["id"] == 3 for r in f["snapshot"]["ours"])
+                              and f["snapshot"]["telemetry"] else None)(frame(driver)))
+        check(f["snapshot"]["telemetry"][0]["capacitor_V"] == 200, "the capacitor's voltage as sent")
         check(f["snapshot"]["our_color"] == "yellow", "we play yellow")
         time.sleep(0.5)  # a few animation frames drawn
         shot = os.path.join(args.work, "view.png")
@@ -125,6 +127,11 @@ def case_page(args, driver):
         x, y = point(2.0, 1.0)
         r, g, b = rgb(x, y + 0.05 * scale)
         check(r > 200 and g > 170 and b < 90, f"yellow robot at (2, 1) m: pixel {x:.0f},{y:.0f} is {r, g, b}")
+        # Its telemetry: the capacitor's bar above it (200 of 255 V: orange from its left end).
+        r, g, b = rgb(x - 0.09 * scale + 2, y - 0.09 * scale - 4)
+        check(r > 200 and 80 < g < 160 and b < 60, f"robot 3's capacitor bar: {r, g, b}")
+        r, g, b = rgb(x + 0.09 * scale - 2, y - 0.09 * scale - 4)
+        check(max(r, g, b) < 40, f"robot 3's capacitor bar is not full at its right end: {r, g, b}")
         x, y = point(-3.0, -2.0)
         r, g, b = rgb(x, y + 0.05 * scale)
         check(b > 180 and r < 100, f"blue robot at (-3, -2) m: pixel is {r, g, b}")

@@ -144,6 +144,21 @@ function drawDecision(ctx, cam, debug) {
   }
 }
 
+// Per-robot telemetry beside each robot of ours: the capacitor's charge (a bar, full at the
+// wire's 255 V), the ball sensed (a white dot at its front), faults (a red ring), an old
+// report (grey bar).
+function drawTelemetry(ctx, cam, robot, t) {
+  const [x, y] = cam.toScreen(robot.pos_m[0], robot.pos_m[1]);
+  const rad = Math.max(4, ROBOT_RADIUS_M * cam.scale), w = 2 * rad;
+  ctx.fillStyle = "#000"; ctx.fillRect(x - rad, y - rad - 6, w, 4);
+  ctx.fillStyle = t.age_s > 0.5 ? "#888" : "#ff7a00"; ctx.fillRect(x - rad, y - rad - 6, w * Math.min(1, t.capacitor_V / 255), 4);
+  if (t.faults) { ctx.strokeStyle = "#ff2020"; ctx.lineWidth = 2; ctx.beginPath(); ctx.arc(x, y, rad + 3, 0, 2 * Math.PI); ctx.stroke(); }
+  if (t.ball_sensed) {
+    const a = cam.angle(robot.theta_rad || 0);
+    ctx.fillStyle = "#fff"; ctx.beginPath(); ctx.arc(x + Math.cos(a) * rad, y + Math.sin(a) * rad, 3, 0, 2 * Math.PI); ctx.fill();
+  }
+}
+
 function drawFrame(ctx, cam, frame) {
   const s = frame.snapshot;
   ctx.fillStyle = "#1d6b2b"; ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
@@ -158,6 +173,10 @@ function drawFrame(ctx, cam, frame) {
   if (debug) drawDecision(ctx, cam, debug);
   const roles = new Map(debug ? debug.robots.map((r) => [r.id, r.role]) : []);
   for (const r of s.theirs) drawRobot(ctx, cam, r, COLORS[theirs], null, false);
-  for (const r of s.ours) drawRobot(ctx, cam, r, COLORS[ours], roles.get(r.id) || null, false);
+  const telemetry = new Map(s.telemetry.map((t) => [t.id, t]));
+  for (const r of s.ours) {
+    drawRobot(ctx, cam, r, COLORS[ours], roles.get(r.id) || null, false);
+    if (telemetry.has(r.id)) drawTelemetry(ctx, cam, r, telemetry.get(r.id));
+  }
   if (s.ball) drawBall(ctx, cam, s.ball, false);
 }

@@ -9,7 +9,7 @@ target_link_libraries(rd_perception_test_main PUBLIC rd_proto rd_cpputest)
 rd_target_defaults(rd_perception_test_main)
 
 add_executable(make_match_log make_match_log.cpp)
-target_link_libraries(make_match_log PRIVATE rd_perception_testkit rd_log rd_referee)
+target_link_libraries(make_match_log PRIVATE rd_perception_testkit rd_log rd_referee rd_codec)
 rd_target_defaults(make_match_log)
 
 add_executable(play_log_udp play_log_udp.cpp)

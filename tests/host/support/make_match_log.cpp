@@ -4,18 +4,24 @@
 // to. gzip if FILE ends in .gz. Deterministic. Generated a second at a time, so an
 // hour-long log needs no more memory than a short one. --place adds a robot standing
 // still (vision frame, metres, heading 0; repeatable); --alone leaves out the match
-// scene (only the placed robots and a ball lying at the centre).
+// scene (only the placed robots and a ball lying at the centre). --telemetry V: each placed
+// yellow robot reports (radio team id 1, at the referee rate) its capacitor at V volts,
+// the ball sensed, the kicker ready.
 //   make_match_log FILE SECONDS [--rate HZ] [--referee-rate HZ] [--no-index]
-//                  [--place yellow|blue,ID,X,Y]... [--alone]
+//                  [--place yellow|blue,ID,X,Y]... [--alone] [--telemetry V]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "rd/codec/telemetry_frame.hpp"
 #include "rd/log/log_writer.hpp"
+#include "rd/log/rd_record_types.hpp"
 #include "rd/referee/referee_message.hpp"
 #include "rd/vision/encode.hpp"
 #include "synthetic.hpp"
@@ -31,6 +37,7 @@ struct Args {
     double referee_hz = 10.0;
     bool index = true;
     bool alone = false;
+    std::optional<double> telemetry_V;
     std::vector<testkit::TrueRobot> placed;
 };
 
@@ -64,6 +71,9 @@ bool parse(int argc, char** argv, Args& a) {
             a.placed.push_back(r);
         } else if (std::strcmp(argv[i], "--alone") == 0) {
             a.alone = true;
+        } else if (std::strcmp(argv[i], "--telemetry") == 0 && i + 1 < argc) {
+            a.telemetry_V = std::strtod(argv[++i], nullptr);
+            if (!(*a.telemetry_V >= 0.0 && *a.telemetry_V <= 255.0)) return false;
         } else {
             return false;
         }
@@ -90,6 +100,26 @@ referee::RefereeMessage referee_at(bool stopped, std::int64_t at_ns) {
     return m;
 }
 
+bool write_telemetry(log::LogWriter& w, std::int64_t at_ns, const Args& args, std::uint16_t sequence) {
+    for (const auto& r : args.placed) {
+        if (r.team != vision::TeamColor::Yellow) continue;
+        codec::Telemetry t;
+        t.team_id = 1;
+        t.sequence = sequence;
+        t.robot_id = r.id;
+        t.battery_V = 16.2f;
+        t.capacitor_V = static_cast<float>(*args.telemetry_V);
+        t.ball_detected = true;
+        t.kicker_state = codec::KickerState::Ready;
+        t.link_quality = 0.9f;
+        std::array<std::uint8_t, codec::kTelemetryFrameBytes> bytes{};
+        const auto encoded = codec::encode_telemetry(t, bytes);
+        if (encoded.error != codec::EncodeError::Ok) return false;
+        if (!w.write(at_ns, log::kRdTelemetry, std::span(bytes).first(encoded.size)).ok()) return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -97,7 +127,7 @@ int main(int argc, char** argv) {
     if (!parse(argc, argv, args)) {
         std::fprintf(stderr,
                      "usage: make_match_log FILE SECONDS [--rate HZ] [--referee-rate HZ] [--no-index]\n"
-                     "                      [--place yellow|blue,ID,X,Y]... [--alone]\n"
+                     "                      [--place yellow|blue,ID,X,Y]... [--alone] [--telemetry V]\n"
                      "  SECONDS in (0, 36000), camera rate in [1, 500] Hz, referee rate in (0, 100] Hz\n");
         return 2;
     }
@@ -117,6 +147,7 @@ int main(int argc, char** argv) {
     const auto cameras = testkit::quadrant_cameras();
     double next_geometry_s = 0.0;
     double next_referee_s = 0.0;
+    std::uint16_t telemetry_sequence = 0;
     bool ok = true;
     for (int second = 0; second < static_cast<int>(std::ceil(args.seconds)) && ok; ++second) {
         sensor.seed = 1 + static_cast<std::uint64_t>(second);
@@ -148,6 +179,7 @@ int main(int argc, char** argv) {
             if (ok && t >= next_referee_s) {
                 const auto message = referee_at(t < args.seconds / 2.0, host_ns(t));
                 ok = w.value().write(host_ns(t), log::MessageType::Referee2013, referee::encode_referee(message)).ok();
+                if (args.telemetry_V) ok = ok && write_telemetry(w.value(), host_ns(t), args, telemetry_sequence++);
                 next_referee_s += 1.0 / args.referee_hz;
             }
         }
