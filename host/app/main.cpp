@@ -71,10 +71,12 @@ int main(int argc, char** argv) {
     };
 
     const auto add_view = [](CLI::App* cmd, rd::app::ViewFlags& view) {
-        cmd->add_flag("--view", view.enabled,
-                      "Serve the web view (the field, plays, robots, settings); prints its URL");
+        CLI::Option* flag = cmd->add_flag("--view", view.enabled,
+                                          "Serve the web view (the field, plays, robots, settings); prints its URL");
         cmd->add_option("--view-address", view.address,
-                        "With --view: HOST:PORT to listen on (default [view] address, 127.0.0.1:8080)");
+                        "With --view: HOST:PORT to listen on (default [view] address, 127.0.0.1:8080)")
+            ->needs(flag);
+        return flag;
     };
 
     rd::app::ReplayOptions replay;
@@ -91,8 +93,9 @@ int main(int argc, char** argv) {
     replay_cmd->add_option("--to", replay.to_s, "Stop SECONDS after the first record")->check(CLI::NonNegativeNumber);
     add_team(replay_cmd, replay.team);
     add_soccer(replay_cmd, replay.soccer);
-    add_view(replay_cmd, replay.view);
-    replay_cmd->add_flag("--paused", replay.view.paused, "With --view: hold at the start until the page says play");
+    CLI::Option* replay_view = add_view(replay_cmd, replay.view);
+    replay_cmd->add_flag("--paused", replay.view.paused, "With --view: hold at the start until the page says play")
+        ->needs(replay_view);
 
     rd::app::PerceiveOptions live;
     CLI::App* perceive =

@@ -107,6 +107,17 @@ TEST(ViewServer, ServesThePageItsFilesAndTheNewestFrame) {
     STRCMP_EQUAL(view::to_message(frame).c_str(), latest->body.c_str());
 }
 
+TEST(ViewServer, AnAddressTakenOrNotOursIsRefusedWithTheReason) {
+    const auto first = start();
+    view::ViewOptions o;
+    o.address = {"127.0.0.1", static_cast<std::uint16_t>(port_of(*first))};
+    const auto second = view::ViewServer::start(o);
+    CHECK_FALSE(second.ok());
+    STRCMP_CONTAINS("cannot listen on 127.0.0.1:", second.message().c_str());
+    o.address = {"192.0.2.1", 8080};  // TEST-NET-1: no interface of this machine has it
+    CHECK_FALSE(view::ViewServer::start(o).ok());
+}
+
 TEST(ViewServer, SettingsReachTheHostInOrderAndBadOnesAreRefusedWithTheReason) {
     const auto server = start();
     httplib::Client c("127.0.0.1", port_of(*server));

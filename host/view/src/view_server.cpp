@@ -169,7 +169,10 @@ Result<std::unique_ptr<ViewServer>, ViewError> ViewServer::start(const ViewOptio
         std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::duration<double>(options.write_timeout_s));
     p->http.set_write_timeout(write_timeout.count() / 1'000'000, write_timeout.count() % 1'000'000);
     p->http.set_socket_options([](socket_t sock) {
-        httplib::default_socket_options(sock);
+        // SO_REUSEADDR (a restart finds the port free), not httplib's SO_REUSEPORT: a second
+        // rd on the same port must be refused, not share the pages with the first.
+        const int yes = 1;
+        setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
         setsockopt(sock, SOL_SOCKET, SO_SNDBUF, &kSendBufferBytes,
                    sizeof kSendBufferBytes);  // accepted sockets inherit it
     });
@@ -210,6 +213,8 @@ Result<std::unique_ptr<ViewServer>, ViewError> ViewServer::start(const ViewOptio
     }
     p->url = fmt::format("http://{}:{}/", options.address.host, port);
     p->listener = std::thread([p] { p->http.listen_after_bind(); });
+    // Serving before we return: httplib's stop() before its loop has started would not stop it.
+    for (int i = 0; i < 2000 && !p->http.is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     p->encoder = std::thread([p] { p->encode_loop(); });
     return std::unique_ptr<ViewServer>(new ViewServer(std::move(impl)));
 }
