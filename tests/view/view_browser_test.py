@@ -49,10 +49,14 @@ def wait_for(what, predicate, timeout_s=15.0):
     raise Failure(f"timed out waiting for {what}")
 
 
+STARTED = []  # every rd run: each must exit 0 after Ctrl-C (a sanitizer's report fails it)
+
+
 class Rd:
     """rd replay --view on a free port; the URL read from its stderr."""
 
     def __init__(self, args, work, name):
+        STARTED.append(self)
         self.err_path = os.path.join(work, f"{name}.stderr")
         self.out_path = os.path.join(work, f"{name}.stdout")
         self.err = open(self.err_path, "w")
@@ -288,6 +292,10 @@ def main():
         return 1
     finally:
         driver.quit()
+    for rd in STARTED:
+        if rd.proc.returncode != 0:
+            print(f"FAIL: rd exited {rd.proc.returncode}:\n{open(rd.err_path).read()[-4000:]}", file=sys.stderr)
+            return 1
     print(f"{args.case}: ok")
     return 0
 
