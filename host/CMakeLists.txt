@@ -18,10 +18,7 @@ add_subdirectory(config)
 add_subdirectory(motion)
 add_subdirectory(soccer)
 
-add_library(rd_radio STATIC radio/src/simulated_modem.cpp)
-target_include_directories(rd_radio PUBLIC radio/include)
-target_link_libraries(rd_radio PUBLIC rd_codec)
-rd_target_defaults(rd_radio)
+add_subdirectory(radio)
 
 # `rd plan`: the planners on JSON Lines (a library, so its tests and fuzzer link it).
 find_package(nlohmann_json 3 REQUIRED)
@@ -31,11 +28,14 @@ target_link_libraries(rd_plan PUBLIC rd_motion nlohmann_json::nlohmann_json CLI1
 rd_target_defaults(rd_plan)
 
 add_subdirectory(robot)
+add_subdirectory(bench)
+add_subdirectory(flash)
 
 # The web view (`--view`).
 add_subdirectory(view)
 
-add_executable(rd app/main.cpp app/link_demo.cpp app/link_tty.cpp app/perception_cmds.cpp app/playbook_cmds.cpp
-                  app/robot_cmd.cpp app/controllers.cpp app/view_setup.cpp)
-target_link_libraries(rd PRIVATE rd_radio rd_robot_desk rd_loop rd_config rd_plan rd_soccer rd_view CLI11::CLI11 fmt::fmt)
+add_executable(rd app/main.cpp app/perception_cmds.cpp app/playbook_cmds.cpp app/radio_cmds.cpp app/robot_cmd.cpp
+                  app/controllers.cpp app/terminal.cpp app/view_setup.cpp)
+target_link_libraries(rd PRIVATE rd_radio_open rd_radio_loop rd_bench rd_flash rd_robot_desk rd_loop rd_config rd_plan rd_soccer
+                                 rd_view CLI11::CLI11 fmt::fmt)
 rd_target_defaults(rd)

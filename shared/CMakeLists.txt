@@ -4,9 +4,13 @@ add_library(rd_codec STATIC
     src/codec_error.cpp
     src/command_frame.cpp
     src/crc16.cpp
+    src/crc32.cpp
+    src/firmware_image.cpp
+    src/flash_frames.cpp
     src/frame_header.cpp
     src/futaba_modem.cpp
     src/futaba_modem_side.cpp
+    src/param_specs.cpp
     src/robot_faults.cpp
     src/telemetry_frame.cpp
 )

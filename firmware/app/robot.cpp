@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 
+#include "app/wire_types.hpp"
 #include "rd/codec/robot_faults.hpp"
 
 namespace rd::fw {
@@ -23,12 +24,16 @@ std::uint32_t to_micros(float seconds) {
 
 Robot::Robot(const RobotHal& hal)
     : analog_(hal.analog),
+      reset_(hal.reset),
       link_(hal.uart),
       motion_(hal.wheels),
       dribbler_(hal.dribbler),
       ball_sense_(hal.ir),
       kicker_(KickerIo{hal.booster, hal.solenoids, hal.analog}),
-      keeper_(hal.param_flash) {}
+      keeper_(hal.param_flash),
+      updater_(hal.image_flash) {
+    link_.set_flash_sink(this);
+}
 
 bool Robot::configure(const RobotConfig& config, hal::Micros now_us) {
     configured_ = false;
@@ -37,15 +42,19 @@ bool Robot::configure(const RobotConfig& config, hal::Micros now_us) {
         !ball_sense_.configure(config.ballsense) || !kicker_.configure(config.kicker)) {
         return false;
     }
+    // Without a usable image area the robot runs on and refuses updates (FlashError).
+    (void)updater_.configure({image_.board_id});
     config_ = config;
     const std::uint32_t t = config.tick_us;
     const std::uint32_t half = t / 2;
     // Telemetry may be deferred by one tick (see tick()), so it gets one tick more slack.
     scheduler_.configure(
-        {t, t, t, config.motion.period_us, config.dribbler.period_us, config.telemetry_period_ms * 1000u, t},
-        {half, half, half, half, half, telemetry_slack_us(t), half}, t, now_us);
+        {t, t, t, config.motion.period_us, config.dribbler.period_us, config.telemetry_period_ms * 1000u, t, t},
+        {half, half, half, half, half, telemetry_slack_us(t), half, half}, t, now_us);
     telemetry_deferred_ = false;
     bench_dribble_ = false;
+    bench_wheel_ = false;
+    battery_V_ = analog_.read(hal::AnalogChannel::Battery_V);  // no battery-low before the first telemetry
     now_us_ = now_us;
     configured_ = true;
     return true;
@@ -55,10 +64,15 @@ void Robot::run_link(hal::Micros now_us) {
     link_.step(now_us);
     codec::RobotCommand command{};
     if (link_.take_command(command)) {
+        const bool moves = command.vx_mps != 0.0f || command.vy_mps != 0.0f || command.omega_radps != 0.0f;
+        if (moves && bench_wheel_) {  // the command wins
+            bench_wheel_ = false;
+            motion_.end_wheel_test();
+        }
         motion_.set_target({command.vx_mps, command.vy_mps, command.omega_radps});
         if (command.dribbler_radps != 0.0f) stop_bench_dribble();  // the command wins
         if (!bench_dribble_) dribbler_.set_target(command.dribbler_radps);
-        kicker_.command(command, now_us);
+        kicker_.command(kicker_command(command), now_us);
     }
     if (link_.has_request()) {  // rare: keep the common tick free of the request copy
         HostRequest request{};
@@ -68,14 +82,15 @@ void Robot::run_link(hal::Micros now_us) {
         stop_bench_dribble();
         dribbler_.set_target(0.0f);
     }
-    // Failsafe: without a valid frame for the timeout, brake at the bounded
-    // deceleration, stop the dribbler and disarm (and discharge) the kicker. Without a
-    // command frame for the timeout (bench frames only), brake, stop the commanded
-    // dribbler speed and drop the commanded kicks; the kicker keeps its charge and a
-    // bench dribble or kick may run.
+    if (bench_wheel_ && !hal::is_before(now_us, bench_wheel_until_us_)) {
+        bench_wheel_ = false;
+        motion_.end_wheel_test();
+    }
+    // The failsafe rule (link/failsafe.hpp).
     if (!link_.ok()) stop_bench_dribble();
     if (!link_.commanded()) {
-        motion_.brake();
+        motion_.brake();  // ends a wheel test too
+        bench_wheel_ = false;
         if (!bench_dribble_) dribbler_.set_target(0.0f);
         kicker_.disarm();
     }
@@ -86,12 +101,13 @@ void Robot::handle(const HostRequest& request, hal::Micros now_us) {
     switch (request.kind) {
         case HostRequestKind::BenchKick:
             if (request.kick.mode == codec::BenchKickMode::ByPulseWidth) {
-                kicker_.bench_kick_pulse(request.kick.kind, to_micros(request.kick.pulse_width_s));
+                kicker_.bench_kick_pulse(from_wire(request.kick.kind), to_micros(request.kick.pulse_width_s));
             } else {
-                kicker_.bench_kick_speed(request.kick.kind, request.kick.speed_mps);
+                kicker_.bench_kick_speed(from_wire(request.kick.kind), request.kick.speed_mps);
             }
             break;
         case HostRequestKind::BenchDribble: start_bench_dribble(request.dribble, now_us); break;
+        case HostRequestKind::BenchWheel: start_bench_wheel(request.wheel, now_us); break;
         case HostRequestKind::ParamRead: {
             const ParamAnswer a = read_param(request.parameter_id);
             (void)link_.send_param_value(request, a.status, a.value, now_us);  // a drop is counted by the link
@@ -121,6 +137,39 @@ void Robot::start_bench_dribble(const codec::BenchDribble& dribble, hal::Micros 
 
 void Robot::stop_bench_dribble() { bench_dribble_ = false; }
 
+void Robot::start_bench_wheel(const codec::BenchWheel& wheel, hal::Micros now_us) {
+    const std::uint32_t duration_us = std::min(to_micros(wheel.duration_s), kMaxBenchDribble_ms * 1000u);
+    if (duration_us == 0 || !link_.commanded()) {
+        bench_wheel_ = false;
+        motion_.end_wheel_test();
+        return;
+    }
+    bench_wheel_ = true;
+    bench_wheel_until_us_ = static_cast<hal::Micros>(now_us + duration_us);
+    motion_.start_wheel_test(wheel.wheel, wheel.speed_radps);
+}
+
+void Robot::on_flash_begin(const codec::FlashBegin& frame) { updater_.begin(frame, link_.commanded(), now_us_); }
+
+void Robot::on_flash_data(const codec::FlashData& frame) { updater_.data(frame); }
+
+void Robot::on_flash_control(const codec::FlashControl& frame) {
+    if (frame.type != codec::FrameType::FlashQuery) {
+        updater_.control(frame, now_us_);
+        return;
+    }
+    const UpdaterStatus& u = updater_.status();
+    codec::FlashStatus answer{};
+    answer.session = u.session;
+    answer.state = u.state;
+    answer.fault = u.fault;
+    answer.board = image_.board_id;
+    answer.running_version = image_.version;
+    answer.received = u.received;
+    answer.staged_version = u.image.version;
+    (void)link_.send_flash_status(answer, frame.sequence, now_us_);  // a drop is counted; the host asks again
+}
+
 ParamReadings Robot::readings() const {
     ParamReadings r{};
     // ticks · tick_us / 1000 without overflowing 32 bits (or needing a 64-bit divide).
@@ -129,6 +178,9 @@ ParamReadings Robot::readings() const {
     r.frames_bad_crc = link_.status().counters.bad_crc;
     r.kicks = kicker_.status().kicks;
     r.kicks_refused = kicker_.status().refused_kicks;
+    r.firmware_version = image_.version;
+    r.board_id = image_.board_id;
+    r.dribbler_speed_radps = dribbler_.status().speed_radps;
     return r;
 }
 
@@ -212,6 +264,11 @@ bool Robot::tick(hal::Micros now_us) {
     }
     // Starting a store encodes the whole block: only in a tick with room for it.
     run(RobotTask::Params, [&] { keeper_.step(now_us, config_, persisted_changes_, light_tick); });
+    // An update's flash operations and read-back likewise (nothing while idle).
+    run(RobotTask::Update, [&] {
+        if (light_tick && updater_.working()) updater_.step(now_us);
+        if (updater_.restart_due(now_us)) reset_.restart();
+    });
     return on_time;
 }
 
@@ -237,7 +294,7 @@ codec::Telemetry Robot::telemetry() const {
     t.capacitor_V = kicker_.status().capacitor_V;
     t.ir_pairs_blocked = ball_sense_.status().blocked_mask;
     t.ball_detected = ball_sense_.status().ball_detected;
-    t.kicker_state = kicker_.status().state;
+    t.kicker_state = to_wire(kicker_.status().state);
     t.wheel_speed_radps = motion_.status().wheel_speed_radps;
     t.faults = faults();
     return t;  // team, robot, sequences and link quality are filled in by the link

@@ -17,43 +17,26 @@
 #include <array>
 #include <cstdint>
 
+#include "config/kicker_config.hpp"
 #include "kicker/kicker_table.hpp"
-#include "rd/codec/command_frame.hpp"
 #include "rd/hal/analog.hpp"
 #include "rd/hal/clock.hpp"
 #include "rd/hal/kicker_io.hpp"
 
 namespace rd::fw {
 
-// pulse_ms = c0 + c1 · v + c2 · v², v the requested ball speed in m/s (per robot).
-// The kicker refuses a calibration whose pulse would shorten as the requested speed
-// rises anywhere in [0, max_speed_mps] (c1 < 0, or c1 + 2 · c2 · max_speed_mps < 0).
-struct KickCalibration {
-    float c0_ms = 0.3f;
-    float c1_ms_per_mps = 0.35f;
-    float c2_ms_per_mps2 = 0.02f;
-    float max_speed_mps = 11.2f;
-};
+enum class KickKind : std::uint8_t { None = 0, Straight, Chip };
+enum class KickTrigger : std::uint8_t { Now = 0, WhenBallSensed };
 
-struct KickerConfig {
-    float target_V = 200.0f;
-    float min_target_V = 150.0f;
-    float max_target_V = 200.0f;
-    float hysteresis_V = 5.0f;
-    float min_kick_fraction = 0.8f;  // of the target voltage
-    float over_voltage_V = 210.0f;   // cut-off and fault (capacitor rated above this)
-    float safe_V = 30.0f;            // "discharged"
-    float max_temperature_C = 80.0f;
-    std::uint32_t charge_timeout_ms = 4000;  // nominal charge to 200 V takes about 2 s
-    std::uint32_t no_rise_window_ms = 1000;  // charging this long must raise the voltage by
-    float min_rise_V = 2.0f;                 // at least this much
-    std::uint32_t cooldown_ms = 100;
-    std::uint32_t min_pulse_us = 200;
-    std::uint32_t max_pulse_us = 8000;
-    std::uint32_t discharge_pulse_us = 300;  // too short to move a ball far
-    std::uint32_t discharge_period_ms = 20;
-    KickCalibration straight{};
-    KickCalibration chip{0.5f, 0.8f, 0.05f, 6.0f};
+// What the host asks of the kicker, from one accepted command (the robot translates
+// the wire's command into it, app/wire_types.hpp).
+struct KickerCommand {
+    bool charge_enable = false;
+    bool discharge = false;  // dump the capacitor safely
+    KickKind kind = KickKind::None;
+    KickTrigger trigger = KickTrigger::Now;
+    float speed_mps = 0.0f;
+    float arm_timeout_s = 0.25f;  // WhenBallSensed only
 };
 
 struct KickerStatus {
@@ -90,22 +73,22 @@ class Kicker {
     // configure() it keeps the state, the counters and any latched fault. False (and
     // the old configuration kept) if refused.
     [[nodiscard]] bool reconfigure(const KickerConfig& config);
-    // Takes the charge, discharge and kick fields of one accepted command.
-    void command(const codec::RobotCommand& command, hal::Micros now_us);
+    // One accepted command's charge, discharge and kick.
+    void command(const KickerCommand& command, hal::Micros now_us);
     // Without the link, pending kick requests are dropped (disarmed) and the capacitor
-    // is discharged.
+    // is discharged (the failsafe rule, link/failsafe.hpp).
     void set_link_ok(bool ok);
     // Drops the kicks command frames asked for (immediate or armed), keeping the charge
-    // and a pending bench kick: the failsafe when command frames stop but bench frames
-    // keep the link up.
+    // and a pending bench kick: the failsafe rule (link/failsafe.hpp) without command
+    // frames.
     void disarm();
     // Bench test kicks, answered in the next step() like an immediate command kick:
     // fired if one could fire (capacitor at min_kick_fraction · target or above, not
     // kicking or cooling down, no fault, link up), else refused and counted.
     // By speed: the calibrated width. By pulse: exactly pulse_us, clamped to
     // [min_pulse_us, max_pulse_us]. A kind other than Straight or Chip is ignored.
-    void bench_kick_speed(codec::KickKind kind, float speed_mps);
-    void bench_kick_pulse(codec::KickKind kind, std::uint32_t pulse_us);
+    void bench_kick_speed(KickKind kind, float speed_mps);
+    void bench_kick_pulse(KickKind kind, std::uint32_t pulse_us);
     // Clamped to [min_target_V, max_target_V].
     void set_target_voltage(float volts);
     void step(hal::Micros now_us, bool ball_sensed);
@@ -114,7 +97,7 @@ class Kicker {
 
    private:
     struct KickRequest {
-        codec::KickKind kind = codec::KickKind::None;
+        KickKind kind = KickKind::None;
         float speed_mps = 0.0f;
         bool bench = false;
         bool fixed_pulse = false;  // pulse_us as given, not from the calibration

@@ -12,6 +12,7 @@
 
 #include "faults.hpp"
 #include "rd/robot/host_port.hpp"
+#include "sim_fleet.hpp"
 
 namespace rd::robot {
 
@@ -34,10 +35,36 @@ struct DeskOptions {
     bool ball_in_mouth = false;   // every robot holds a ball; a kicked one comes back after 1 s
     double status_every_s = 0.0;  // 0: no status lines
     bool quiet = false;           // only the port's line and errors
+    bool cable = false;           // one robot, its UART wired to the port (no modem between)
 };
 
-// The flash file of one robot in `dir`.
+// The flash file of one robot in `dir`, and the stem of its image areas' files.
 [[nodiscard]] std::string flash_path(const std::string& dir, int team, int id);
+[[nodiscard]] std::string image_path(const std::string& dir, int team, int id);
+
+// The robots and the host's modem of a desk, built from the options (faults applied).
+class DeskWorld {
+   public:
+    explicit DeskWorld(const DeskOptions& options);
+    DeskWorld(const DeskWorld&) = delete;
+    DeskWorld& operator=(const DeskWorld&) = delete;
+
+    void power_on() { fleet_.power_on(); }
+    void step_ms(std::uint32_t ms) { fleet_.step_ms(ms); }
+    [[nodiscard]] simboard::SimFleet& fleet() { return fleet_; }
+    [[nodiscard]] simboard::FutabaModemModel& host_modem() { return *modem_; }
+    // What the host's port is wired to: the host's modem, or (cable) the robot's UART.
+    [[nodiscard]] simboard::DtePort& host_port() { return *port_; }
+    [[nodiscard]] const std::vector<simboard::SimRobot*>& robots() const { return robots_; }
+    // The robot with this id, or null.
+    [[nodiscard]] simboard::SimRobot* robot(int id) const;
+
+   private:
+    simboard::SimFleet fleet_;
+    simboard::FutabaModemModel* modem_ = nullptr;
+    simboard::DtePort* port_ = nullptr;
+    std::vector<simboard::SimRobot*> robots_;
+};
 
 // Runs until `stop` is set or the duration has passed; returns the exit code.
 int run_desk(const DeskOptions& options, HostPort& port, const std::atomic<bool>& stop, std::FILE* out);
