@@ -72,6 +72,7 @@ rd_add_cpputest(shared_tests GROUPS
     Crc32 ImageHeader FlashFrames)
 
 add_subdirectory(host)
+add_subdirectory(view)
 # The firmware's modules run in one thread: ThreadSanitizer has nothing to look at there.
 if(NOT RD_SANITIZE_THREAD)
     add_subdirectory(firmware)

@@ -5,6 +5,7 @@
 // section has one key per member.
 #include <arpa/inet.h>
 
+#include "rd/config/host_port.hpp"
 #include "rd/config/load.hpp"
 #include "soccer_schema.hpp"
 
@@ -72,10 +73,14 @@ std::size_t members(SoccerSettings& c) {
     [[maybe_unused]] auto& [playbook, max_robots, play] = c;
     return 3;
 }
+std::size_t members(ViewSettings& c) {
+    [[maybe_unused]] auto& [address, max_rate_hz, max_pages] = c;
+    return 3;
+}
 // Every member of HostConfig is one of the sections below (TrackerConfig: three;
 // SoccerTuning: soccer_schema.cpp's).
 [[maybe_unused]] void every_member_is_a_section(HostConfig& c) {
-    [[maybe_unused]] auto& [team, network, radio, loop, tracker, robot, soccer, soccer_tuning] = c;
+    [[maybe_unused]] auto& [team, network, radio, loop, tracker, robot, soccer, soccer_tuning, view] = c;
     [[maybe_unused]] auto& [ball, robots, latency] = c.tracker;
 }
 
@@ -270,11 +275,32 @@ Section<HostConfig> soccer_section() {
             }};
 }
 
+std::optional<std::string> host_port(std::string_view s) {
+    auto parsed = parse_host_port(s);
+    if (parsed) return std::nullopt;
+    return parsed.message();
+}
+
+Section<HostConfig> view_section() {
+    using B = Bind<HostConfig, &HostConfig::view>;
+    return {"view",
+            "The web view (--view)",
+            members_of<ViewSettings>(),
+            {
+                B::text<&ViewSettings::address>("address", host_port,
+                                                "HOST:PORT it listens on (--view-address); 0.0.0.0: every interface"),
+                B::real<&ViewSettings::max_rate_hz>("max_rate_hz", "Hz", {1.0, 240.0},
+                                                    "messages per second to a page at most"),
+                B::integer<&ViewSettings::max_pages>("max_pages", "pages", {1, 16}, "pages watching at once"),
+            }};
+}
+
 std::vector<Section<HostConfig>> make_sections() {
     std::vector<Section<HostConfig>> sections{team_section(),    network_section(), radio_section(),
                                               loop_section(),    ball_section(),    robot_tracker_section(),
                                               latency_section(), robot_section(),   soccer_section()};
     for (auto& s : soccer_tuning_sections()) sections.push_back(std::move(s));
+    sections.push_back(view_section());
     return sections;
 }
 

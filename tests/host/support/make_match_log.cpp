@@ -2,16 +2,26 @@
 // geometry every 3 s (as SSL-Vision repeats it), and referee packets (STOP with a
 // game event, then FORCE_START halfway); ends with the index record unless told not
 // to. gzip if FILE ends in .gz. Deterministic. Generated a second at a time, so an
-// hour-long log needs no more memory than a short one.
+// hour-long log needs no more memory than a short one. --place adds a robot standing
+// still (vision frame, metres, heading 0; repeatable); --alone leaves out the match
+// scene (only the placed robots and a ball lying at the centre). --telemetry V: each placed
+// yellow robot reports (radio team id 1, at the referee rate) its capacitor at V volts,
+// the ball sensed, the kicker ready.
 //   make_match_log FILE SECONDS [--rate HZ] [--referee-rate HZ] [--no-index]
+//                  [--place yellow|blue,ID,X,Y]... [--alone] [--telemetry V]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
+#include "rd/codec/telemetry_frame.hpp"
 #include "rd/log/log_writer.hpp"
+#include "rd/log/rd_record_types.hpp"
 #include "rd/referee/referee_message.hpp"
 #include "rd/vision/encode.hpp"
 #include "synthetic.hpp"
@@ -26,7 +36,23 @@ struct Args {
     double camera_hz = 60.0;
     double referee_hz = 10.0;
     bool index = true;
+    bool alone = false;
+    std::optional<double> telemetry_V;
+    std::vector<testkit::TrueRobot> placed;
 };
+
+bool parse_place(const char* text, testkit::TrueRobot& r) {
+    char color[8] = {};
+    unsigned id = 0;
+    double x = 0.0;
+    double y = 0.0;
+    if (std::sscanf(text, "%7[a-z],%u,%lf,%lf", color, &id, &x, &y) != 4 || id > 15) return false;
+    if (std::strcmp(color, "yellow") != 0 && std::strcmp(color, "blue") != 0) return false;
+    r.team = color[0] == 'b' ? vision::TeamColor::Blue : vision::TeamColor::Yellow;
+    r.id = static_cast<std::uint8_t>(id);
+    r.pos_m = Eigen::Vector2d(x, y);
+    return std::abs(x) <= 7.0 && std::abs(y) <= 5.5;
+}
 
 bool parse(int argc, char** argv, Args& a) {
     if (argc < 3) return false;
@@ -39,6 +65,15 @@ bool parse(int argc, char** argv, Args& a) {
             a.camera_hz = std::strtod(argv[++i], nullptr);
         } else if (std::strcmp(argv[i], "--referee-rate") == 0 && i + 1 < argc) {
             a.referee_hz = std::strtod(argv[++i], nullptr);
+        } else if (std::strcmp(argv[i], "--place") == 0 && i + 1 < argc) {
+            testkit::TrueRobot r;
+            if (!parse_place(argv[++i], r)) return false;
+            a.placed.push_back(r);
+        } else if (std::strcmp(argv[i], "--alone") == 0) {
+            a.alone = true;
+        } else if (std::strcmp(argv[i], "--telemetry") == 0 && i + 1 < argc) {
+            a.telemetry_V = std::strtod(argv[++i], nullptr);
+            if (!(*a.telemetry_V >= 0.0 && *a.telemetry_V <= 255.0)) return false;
         } else {
             return false;
         }
@@ -65,6 +100,26 @@ referee::RefereeMessage referee_at(bool stopped, std::int64_t at_ns) {
     return m;
 }
 
+bool write_telemetry(log::LogWriter& w, std::int64_t at_ns, const Args& args, std::uint16_t sequence) {
+    for (const auto& r : args.placed) {
+        if (r.team != vision::TeamColor::Yellow) continue;
+        codec::Telemetry t;
+        t.team_id = 1;
+        t.sequence = sequence;
+        t.robot_id = r.id;
+        t.battery_V = 16.2f;
+        t.capacitor_V = static_cast<float>(*args.telemetry_V);
+        t.ball_detected = true;
+        t.kicker_state = codec::KickerState::Ready;
+        t.link_quality = 0.9f;
+        std::array<std::uint8_t, codec::kTelemetryFrameBytes> bytes{};
+        const auto encoded = codec::encode_telemetry(t, bytes);
+        if (encoded.error != codec::EncodeError::Ok) return false;
+        if (!w.write(at_ns, log::kRdTelemetry, std::span(bytes).first(encoded.size)).ok()) return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,6 +127,7 @@ int main(int argc, char** argv) {
     if (!parse(argc, argv, args)) {
         std::fprintf(stderr,
                      "usage: make_match_log FILE SECONDS [--rate HZ] [--referee-rate HZ] [--no-index]\n"
+                     "                      [--place yellow|blue,ID,X,Y]... [--alone] [--telemetry V]\n"
                      "  SECONDS in (0, 36000), camera rate in [1, 500] Hz, referee rate in (0, 100] Hz\n");
         return 2;
     }
@@ -91,11 +147,23 @@ int main(int argc, char** argv) {
     const auto cameras = testkit::quadrant_cameras();
     double next_geometry_s = 0.0;
     double next_referee_s = 0.0;
+    std::uint16_t telemetry_sequence = 0;
     bool ok = true;
     for (int second = 0; second < static_cast<int>(std::ceil(args.seconds)) && ok; ++second) {
         sensor.seed = 1 + static_cast<std::uint64_t>(second);
         const double t1 = std::min(args.seconds, second + 1.0);
-        const auto ms = testkit::observe(testkit::match_scene, cameras, sensor, second, t1);
+        const testkit::Scene scene = [&](double t) {
+            testkit::Truth truth;
+            if (args.alone) {
+                truth.ball_m = Eigen::Vector2d(0.0, 0.0);
+                truth.ball_vel_mps = Eigen::Vector2d(0.0, 0.0);
+            } else {
+                truth = testkit::match_scene(t);
+            }
+            truth.robots.insert(truth.robots.end(), args.placed.begin(), args.placed.end());
+            return truth;
+        };
+        const auto ms = testkit::observe(scene, cameras, sensor, second, t1);
         for (const auto& m : ms) {
             if (!ok) break;
             const double t = m.frame.t_sent_s;
@@ -111,6 +179,7 @@ int main(int argc, char** argv) {
             if (ok && t >= next_referee_s) {
                 const auto message = referee_at(t < args.seconds / 2.0, host_ns(t));
                 ok = w.value().write(host_ns(t), log::MessageType::Referee2013, referee::encode_referee(message)).ok();
+                if (args.telemetry_V) ok = ok && write_telemetry(w.value(), host_ns(t), args, telemetry_sequence++);
                 next_referee_s += 1.0 / args.referee_hz;
             }
         }

@@ -64,6 +64,13 @@ struct SoccerTuning {
     soccer::PossessionConfig possession;
 };
 
+// The web view (host/view): where it listens and how much it sends.
+struct ViewSettings {
+    std::string address = "127.0.0.1:8080";  // HOST:PORT (--view-address); 0.0.0.0 serves every interface
+    double max_rate_hz = 60.0;               // messages per second to a page at most (a frame each, or fewer)
+    int max_pages = 4;                       // pages watching at once
+};
+
 struct HostConfig {
     TeamConfig team;
     NetworkConfig network;
@@ -73,6 +80,7 @@ struct HostConfig {
     RobotLimits robot;
     SoccerSettings soccer;
     SoccerTuning soccer_tuning;
+    ViewSettings view;
 };
 
 }  // namespace rd::config
