@@ -16,6 +16,7 @@ class EngineController final : public soccer::Controller {
         : book_(std::move(book)), engine_(book_, config) {}
     [[nodiscard]] soccer::Decision tick(const world::Snapshot& snapshot) override { return engine_.tick(snapshot); }
     [[nodiscard]] soccer::Engine& engine() { return engine_; }
+    [[nodiscard]] const soccer::Playbook& book() const { return book_; }
 
    private:
     soccer::Playbook book_;
@@ -42,7 +43,7 @@ soccer::SoccerConfig soccer_config(const config::HostConfig& host) {
 }
 
 std::unique_ptr<soccer::Controller> make_controller(std::string_view name, const config::HostConfig& host,
-                                                    std::string& error) {
+                                                    std::string& error, ControllerHandles* handles) {
     if (name == "chase") {
         loop::ChaseConfig c;
         c.v_max_mps = std::min(c.v_max_mps, host.robot.v_max_mps);
@@ -61,6 +62,10 @@ std::unique_ptr<soccer::Controller> make_controller(std::string_view name, const
                 error = locked.message();
                 return nullptr;
             }
+        }
+        if (handles != nullptr) {
+            handles->engine = &controller->engine();
+            for (const auto& play : controller->book().plays) handles->plays.push_back(play.name);
         }
         return controller;
     }

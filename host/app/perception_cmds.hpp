@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rd/config/host_config.hpp"
+#include "view_setup.hpp"
 
 namespace rd::app {
 
@@ -34,6 +35,7 @@ struct ReplayOptions {
     std::optional<double> to_s;
     TeamOptions team;
     SoccerOptions soccer;
+    ViewFlags view;  // with --view: paced in real time, and held at the end until Ctrl-C
 };
 
 struct PerceiveOptions {
@@ -47,6 +49,7 @@ struct PerceiveOptions {
     std::string radio;        // --radio URI: batches to the robots, their telemetry back; empty: in process
     TeamOptions team;
     SoccerOptions soccer;
+    ViewFlags view;
 };
 
 void apply(const SoccerOptions& soccer, config::HostConfig& host);

@@ -29,11 +29,16 @@ add_executable(robot_sim_bench robot_sim_bench.cpp)
 target_link_libraries(robot_sim_bench PRIVATE rd_board_sim benchmark::benchmark)
 rd_target_defaults(robot_sim_bench)
 
+add_executable(view_bench view_bench.cpp)
+target_link_libraries(view_bench PRIVATE rd_view rd_perception_testkit benchmark::benchmark PkgConfig::HTTPLIB)
+target_compile_definitions(view_bench PRIVATE RD_PLAYBOOK_DIR="${PROJECT_SOURCE_DIR}/host/playbook")
+rd_target_defaults(view_bench)
+
 # Every benchmark runs once per CTest run, briefly, so none can rot unseen. No timing is
 # asserted here (shared machines): the numbers are for reading, not for passing. The codec's
 # and perception's medians go into the figures report (tests/figures).
 file(MAKE_DIRECTORY ${RD_FIGURES_DIR}/bench)
-foreach(bench codec_bench perception_bench loop_bench soccer_bench motion_bench robot_sim_bench)
+foreach(bench codec_bench perception_bench loop_bench soccer_bench motion_bench robot_sim_bench view_bench)
     set(repeat OFF)
     if(bench MATCHES "^(codec|perception)_bench$")
         set(repeat ON)

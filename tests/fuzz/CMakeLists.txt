@@ -74,3 +74,8 @@ set_tests_properties(${RD_TEST_PREFIX}fuzz_vision_packet ${RD_TEST_PREFIX}fuzz_l
 # Inputs that once crashed a fuzzer stay in its corpus, so every run tries them again.
 file(COPY ${PROJECT_SOURCE_DIR}/tests/data/fuzz/log_seek_wrapping_index_offset.bin
      DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/fuzz_log_seek.corpus)
+
+# The view's settings from a page, and the message they go back out in.
+rd_add_fuzzer(fuzz_view_request view_request_fuzz.cpp LIBS rd_view MAX_LEN 1024 RUNS 100000)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_view_request.corpus/seed_settings.json
+     "{\"team_color\": \"blue\", \"max_robots\": 3, \"play_lock\": \"defend\", \"playback\": \"step\", \"seek_s\": 2.5}")
