@@ -18,6 +18,43 @@ std::vector<Robot> robots(const tracker::TeamEstimates& team, const TeamFrame& f
     return out;
 }
 
+// b - a in seconds; exact for any real pair of times, and no overflow for hostile ones.
+double seconds_between(std::int64_t a, std::int64_t b) {
+    std::int64_t d = 0;
+    if (__builtin_sub_overflow(b, a, &d)) return (static_cast<double>(b) - static_cast<double>(a)) * 1e-9;
+    return static_cast<double>(d) * 1e-9;
+}
+
+std::vector<RobotTelemetry> telemetry(std::span<const std::optional<TelemetryReport>> reports,
+                                      std::int64_t snapshot_ns) {
+    std::vector<RobotTelemetry> out;
+    for (std::size_t id = 0; id < reports.size(); ++id) {
+        if (!reports[id]) continue;
+        const codec::Telemetry& t = reports[id]->frame;
+        RobotTelemetry r;
+        r.id = static_cast<std::uint8_t>(id);
+        r.sequence = t.sequence;
+        r.battery_V = t.battery_V;
+        r.capacitor_V = t.capacitor_V;
+        r.ir_pairs_blocked = t.ir_pairs_blocked;
+        r.ball_sensed = t.ball_detected;
+        r.kicker_state = t.kicker_state;
+        for (std::size_t w = 0; w < codec::kWheelCount; ++w) r.wheel_speed_radps[w] = t.wheel_speed_radps[w];
+        r.faults = t.faults;
+        r.last_command_sequence = t.last_command_sequence;
+        r.link_quality = t.link_quality;
+        r.receive_ns = reports[id]->receive_ns;
+        r.age_s = seconds_between(r.receive_ns, snapshot_ns);
+        out.push_back(r);
+    }
+    return out;
+}
+
+std::optional<Eigen::Vector2d> point(const TeamFrame& frame, const std::optional<Eigen::Vector2d>& p) {
+    if (!p) return std::nullopt;
+    return frame.point(*p);
+}
+
 }  // namespace
 
 bool our_goal_on_positive_x(const SnapshotInputs& in) {
@@ -35,6 +72,11 @@ Snapshot build_snapshot(const SnapshotInputs& in) {
     s.our_color = in.our_color;
     s.flipped = our_goal_on_positive_x(in);
     s.field = in.field;
+    if (s.flipped && in.field.markings) {
+        s.field.markings = in.flipped_markings
+                               ? in.flipped_markings
+                               : std::make_shared<const vision::FieldMarkings>(rotated_markings(*in.field.markings));
+    }
     const TeamFrame frame{s.flipped};
     if (in.estimates != nullptr) {
         const tracker::Estimates& e = *in.estimates;
@@ -46,12 +88,17 @@ Snapshot build_snapshot(const SnapshotInputs& in) {
         s.theirs = robots(e.team(theirs), frame);
     }
     s.referee.game = in.game;
+    s.referee.game.ball_at_kick_m = point(frame, in.game.ball_at_kick_m);
     s.referee.ours = in.game.is_for(in.our_color);
     if (in.referee != nullptr) {
         s.referee.last_message = *in.referee;
-        if (in.referee->designated_position_m) {
-            s.referee.designated_position_m = frame.point(*in.referee->designated_position_m);
+        s.referee.last_message->designated_position_m = point(frame, in.referee->designated_position_m);
+        for (referee::GameEvent& e : s.referee.last_message->game_events) {
+            for (auto* p : {&e.location_m, &e.kick_location_m, &e.end_location_m, &e.ball_location_m}) {
+                *p = point(frame, *p);
+            }
         }
+        s.referee.designated_position_m = s.referee.last_message->designated_position_m;
         const vision::TeamColor theirs =
             in.our_color == vision::TeamColor::Yellow ? vision::TeamColor::Blue : vision::TeamColor::Yellow;
         s.referee.our_goalkeeper_id = in.referee->team(in.our_color).goalkeeper_id;
@@ -61,6 +108,7 @@ Snapshot build_snapshot(const SnapshotInputs& in) {
     s.cameras = in.cameras;
     s.ball_models = in.ball_models;
     s.vision_source = in.vision_source;
+    s.telemetry = telemetry(in.telemetry, in.receive_ns);
     return s;
 }
 

@@ -3,6 +3,8 @@
 // Derived once, here; skills never flip coordinates themselves.
 #include <Eigen/Core>
 
+#include "rd/vision/types.hpp"
+
 namespace rd::world {
 
 struct TeamFrame {
@@ -13,5 +15,11 @@ struct TeamFrame {
     [[nodiscard]] double angle(double rad) const;  // stays in [-pi, pi)
     // The frame is its own inverse: the same calls map team coordinates back to vision.
 };
+
+// The field's lines and arcs rotated by pi (for a flipped team frame): points and arcs
+// move, and each shape becomes its mirror (left goal line <-> right goal line, top touch
+// line <-> bottom, ...), so `shape` names what the line is in the team frame. `name`
+// stays as the vision sent it.
+[[nodiscard]] vision::FieldMarkings rotated_markings(const vision::FieldMarkings& markings);
 
 }  // namespace rd::world
