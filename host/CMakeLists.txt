@@ -30,9 +30,10 @@ rd_target_defaults(rd_plan)
 add_subdirectory(robot)
 add_subdirectory(bench)
 add_subdirectory(flash)
+add_subdirectory(sim)
 
 add_executable(rd app/main.cpp app/perception_cmds.cpp app/playbook_cmds.cpp app/radio_cmds.cpp app/robot_cmd.cpp
-                  app/terminal.cpp app/controllers.cpp)
-target_link_libraries(rd PRIVATE rd_radio_open rd_bench rd_flash rd_robot_desk rd_loop rd_config rd_plan rd_soccer
+                  app/terminal.cpp app/controllers.cpp app/sim_cmd.cpp)
+target_link_libraries(rd PRIVATE rd_radio_open rd_bench rd_flash rd_robot_desk rd_loop rd_sim rd_config rd_plan rd_soccer
                                  CLI11::CLI11 fmt::fmt)
 rd_target_defaults(rd)

@@ -6,7 +6,8 @@
 set -euo pipefail
 
 native=(build-essential cmake ninja-build pkg-config clang-format libcpputest-dev libbenchmark-dev libcli11-dev libfmt-dev
-        libeigen3-dev nlohmann-json3-dev libusb-1.0-0-dev libprotobuf-dev protobuf-compiler zlib1g-dev libtomlplusplus-dev)
+        libeigen3-dev nlohmann-json3-dev libusb-1.0-0-dev libprotobuf-dev protobuf-compiler zlib1g-dev libtomlplusplus-dev
+        libbullet-dev)
 extra=(clang libclang-rt-14-dev binutils-sh-elf gcc-12-source newlib-source gdb-source
        libgmp-dev libmpfr-dev libmpc-dev flex bison texinfo xz-utils patch)
 

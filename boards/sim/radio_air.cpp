@@ -11,7 +11,19 @@ RadioAir::RadioAir(const AirParams& params) : params_(params), rng_(params.seed)
 void RadioAir::attach(FutabaModemModel& modem) {
     modems_.push_back(&modem);
     last_copy_.push_back(0);
+    out_of_range_.push_back(0);
     waiting_.reserve(modems_.size());
+}
+
+void RadioAir::set_out_of_range(const FutabaModemModel& modem, bool out) {
+    for (std::size_t i = 0; i < modems_.size(); ++i)
+        if (modems_[i] == &modem) out_of_range_[i] = out ? 1 : 0;
+}
+
+bool RadioAir::in_range(const FutabaModemModel& modem) const {
+    for (std::size_t i = 0; i < modems_.size(); ++i)
+        if (modems_[i] == &modem) return out_of_range_[i] == 0;
+    return false;
 }
 
 Nanos RadioAir::airtime_ns(std::size_t message_bytes) const {
@@ -59,7 +71,9 @@ void RadioAir::end_data(Nanos at) {
     if (destination == codec::kModemBroadcastAddress) {
         for (std::size_t i = 0; i < modems_.size(); ++i) {
             FutabaModemModel& m = *modems_[i];
-            if (&m == sender_ || last_copy_[i] == send_id_ || !copy_arrives()) continue;
+            if (&m == sender_ || last_copy_[i] == send_id_ || out_of_range_[i] != 0 || !in_range(*sender_) ||
+                !copy_arrives())
+                continue;
             if (hand_over(m, at)) last_copy_[i] = send_id_;
         }
         if (attempts_left_ > 0) {
@@ -75,7 +89,7 @@ void RadioAir::end_data(Nanos at) {
     FutabaModemModel* to = nullptr;
     for (FutabaModemModel* m : modems_)
         if (m != sender_ && m->address() == destination) to = m;
-    if (to != nullptr && copy_arrives()) {
+    if (to != nullptr && in_range(*to) && in_range(*sender_) && copy_arrives()) {
         destination_full_ = !hand_over(*to, at);
         phase_ = Phase::Ack;  // the destination answers either way: taken, or buffer full
         phase_ends_ns_ = at + params_.ack_ns;

@@ -47,6 +47,8 @@ class RadioAir {
     // Polls every modem's port, then runs the air up to `now`.
     void advance(Nanos now);
 
+    // A modem out of range (a cut link): nothing it sends arrives, nothing reaches it.
+    void set_out_of_range(const FutabaModemModel& modem, bool out);
     void set_loss_probability(float p) { params_.loss_probability = p; }
     void set_byte_error_probability(float p) { params_.byte_error_probability = p; }
     [[nodiscard]] const AirParams& params() const { return params_; }
@@ -59,6 +61,7 @@ class RadioAir {
     void start_next(Nanos at);
     void end_data(Nanos at);
     bool copy_arrives();
+    [[nodiscard]] bool in_range(const FutabaModemModel& modem) const;
     bool hand_over(FutabaModemModel& to, Nanos at);
 
     AirParams params_;
@@ -66,6 +69,7 @@ class RadioAir {
     std::vector<FutabaModemModel*> modems_;
     std::vector<FutabaModemModel*> waiting_;  // senders in the order their commands came
     std::vector<std::uint32_t> last_copy_;    // per modem: the broadcast it last kept
+    std::vector<std::uint8_t> out_of_range_;  // per modem
     std::vector<std::uint8_t> scratch_;       // a delivered copy, corrupted
     Phase phase_ = Phase::Idle;
     FutabaModemModel* sender_ = nullptr;

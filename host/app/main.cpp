@@ -9,6 +9,7 @@
 #include "radio_cmds.hpp"
 #include "rd/config/load.hpp"
 #include "robot_cmd.hpp"
+#include "sim_cmd.hpp"
 
 namespace {
 
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
     rd::app::RobotOptions robot;
     CLI::App* robot_cmd = rd::app::add_robot_command(app, robot);
     CLI::App* plan = rd::app::add_plan_command(app);
+    rd::app::SimOptions sim;
+    CLI::App* sim_cmd = rd::app::add_sim_command(app, sim);
 
     CLI11_PARSE(app, argc, argv);
     const auto host = host_config(config_file);
@@ -100,6 +103,7 @@ int main(int argc, char** argv) {
     if (*playbook) return rd::app::run_playbook_command(*playbook);
     if (*robot_cmd) return rd::app::run_robot(robot);
     if (*plan) return rd::app::run_plan_stdio();
+    if (*sim_cmd) return rd::app::run_sim(sim, *host);
     if (*config_cmd) fmt::print("{}", rd::config::format_host_config(*host));
     return 0;
 }

@@ -1,0 +1,243 @@
+#include "sim_cmd.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "controllers.hpp"
+#include "rd/log/log_writer.hpp"
+#include "rd/loop/recorder.hpp"
+#include "rd/sim/match.hpp"
+#include "rd/sim/scripted_opponent.hpp"
+
+namespace rd::app {
+
+namespace {
+
+using sim::TeamColor;
+
+const char* color_name(TeamColor t) { return t == TeamColor::Yellow ? "yellow" : "blue"; }
+
+nlohmann::ordered_json team_json(const sim::TeamStats& s) {
+    nlohmann::ordered_json j;
+    j["goals"] = s.goals;
+    j["shots"] = s.shots;
+    j["possession"] = std::round(s.possession * 1e4) / 1e4;
+    j["passes"] = s.passes;
+    j["intercepts_tried"] = s.intercepts_tried;
+    j["intercepts_succeeded"] = s.intercepts_succeeded;
+    j["fouls"] = s.fouls;
+    j["failsafe_stops"] = s.failsafe_stops;
+    j["kicks"] = s.kicks;
+    j["stop_distance_violations"] = s.legality.stop_distance;
+    j["stop_speed_violations"] = s.legality.stop_speed;
+    j["defense_area_violations"] = s.legality.defense_area;
+    return j;
+}
+
+std::optional<sim::LinkCut> parse_cut(const std::string& text, TeamColor ours) {
+    const auto at = text.find('@');
+    if (at == std::string::npos) return std::nullopt;
+    try {
+        sim::LinkCut c;
+        c.team = ours;
+        c.robot_id = static_cast<std::uint8_t>(std::stoi(text.substr(0, at)));
+        c.at_s = std::stod(text.substr(at + 1));
+        return c;
+    } catch (const std::exception&) { return std::nullopt; }
+}
+
+void print_team(const char* name, const sim::TeamStats& s) {
+    fmt::print(
+        "{:<7} goals {:2}  shots {:3}  possession {:5.1f} %  passes {:3}  intercepts {:3}/{:<3}  fouls {:2}  "
+        "failsafe stops {}\n",
+        name, s.goals, s.shots, 100.0 * s.possession, s.passes, s.intercepts_succeeded, s.intercepts_tried, s.fouls,
+        s.failsafe_stops);
+}
+
+}  // namespace
+
+CLI::App* add_sim_command(CLI::App& app, SimOptions& o) {
+    CLI::App* c = app.add_subcommand("sim", "Play a match in the built-in simulator (firmware-in-the-loop robots)");
+    c->add_option("--duration", o.duration_s, "Simulated seconds of the match (both halves, half time, kickoffs)")
+        ->check(CLI::Range(10.0, 36000.0));
+    c->add_flag("--headless", o.headless, "No view; as fast as possible unless --speed");
+    c->add_option("--speed", o.speed, "Simulated seconds per wall second (0: as fast as possible)")
+        ->check(CLI::NonNegativeNumber);
+    c->add_option("--seed", o.seed, "Seed of every random thing in the match (same seed, same match)");
+    c->add_option("--opponent", o.opponent, "playbook (our play book on the other side) or scripted (chase and shoot)")
+        ->check(CLI::IsMember({"playbook", "scripted"}));
+    c->add_option("--team", o.team, "Our colour (default [team] color)")->check(CLI::IsMember({"yellow", "blue"}));
+    c->add_option("--json", o.json, "Write the result as JSON to this file");
+    c->add_option("--record", o.record, "Write our team's SSL log (what rd replay reads; gzip if .gz)");
+    c->add_option("--field", o.field, "division-b (6 a side), division-a (11), 2012 (5)")
+        ->check(CLI::IsMember({"division-b", "division-a", "2012"}));
+    c->add_option("--robots", o.robots, "Robots a side (default: the field's)")->check(CLI::Range(1, 8));
+    c->add_option("--playbook", o.playbook, "The play book's folder (overrides [soccer] playbook)");
+    c->add_option("--camera-columns", o.camera_columns, "Cameras along the field")->check(CLI::Range(1, 4));
+    c->add_option("--camera-rows", o.camera_rows, "Cameras across the field")->check(CLI::Range(1, 4));
+    c->add_option("--vision-rate", o.vision_rate_hz, "Camera frames per second")->check(CLI::Range(10.0, 200.0));
+    c->add_option("--vision-noise", o.vision_noise_m, "Detection noise, standard deviation [m]")
+        ->check(CLI::Range(0.0, 0.1));
+    c->add_option("--vision-latency", o.vision_latency_s, "Capture to arrival at the host [s]")
+        ->check(CLI::Range(0.001, 0.5));
+    c->add_option("--vision-drop", o.vision_drop, "Probability a camera frame is lost")->check(CLI::Range(0.0, 0.9));
+    c->add_option("--radio-loss", o.radio_loss, "Probability a radio packet is lost")->check(CLI::Range(0.0, 1.0));
+    c->add_option("--publish-vision", o.publish_vision, "Also send vision to HOST:PORT (e.g. 224.5.23.2:10020)");
+    c->add_option("--publish-referee", o.publish_referee, "Also send the referee to HOST:PORT (e.g. 224.5.23.1:11003)");
+    c->add_option("--cut-link", o.cut_links, "ID@SECONDS: cut our robot ID's radio link then (repeatable)");
+    c->add_option("--progress-every", o.progress_every_s, "Simulated seconds between progress lines")
+        ->check(CLI::PositiveNumber);
+    c->add_flag("--quiet", o.quiet, "No progress lines");
+    return c;
+}
+
+int run_sim(const SimOptions& o, config::HostConfig host) {
+    auto field = sim::field_preset(o.field);
+    if (!field) return 2;
+    if (o.robots) field->robots_per_team = static_cast<std::size_t>(*o.robots);
+    if (o.playbook) host.soccer.playbook = *o.playbook;
+    const TeamColor ours = o.team ? (*o.team == "blue" ? TeamColor::Blue : TeamColor::Yellow) : host.team.color;
+    const TeamColor theirs = ours == TeamColor::Yellow ? TeamColor::Blue : TeamColor::Yellow;
+
+    sim::MatchConfig mc;
+    mc.world.field = *field;
+    mc.world.seed = o.seed;
+    mc.world.radio_loss = o.radio_loss;
+    mc.vision.camera_columns = o.camera_columns;
+    mc.vision.camera_rows = o.camera_rows;
+    mc.vision.frame_rate_hz = o.vision_rate_hz;
+    mc.vision.position_noise_m = o.vision_noise_m;
+    mc.vision.latency_s = o.vision_latency_s;
+    mc.vision.processing_s = std::min(0.004, o.vision_latency_s);
+    mc.vision.frame_drop_probability = o.vision_drop;
+    mc.game = sim::game_for_duration(o.duration_s);
+    mc.game.names[static_cast<std::size_t>(ours)] = "RoboDragons";
+    mc.game.names[static_cast<std::size_t>(theirs)] = o.opponent == "playbook" ? "RoboDragons (mirror)" : "scripted";
+    mc.duration_s = o.duration_s;
+    mc.speed = o.speed ? *o.speed : (o.headless ? 0.0 : 1.0);
+    mc.publish_vision = o.publish_vision;
+    mc.publish_referee = o.publish_referee;
+    mc.progress_every_s = o.progress_every_s;
+    for (const auto& text : o.cut_links) {
+        const auto c = parse_cut(text, ours);
+        if (!c) {
+            fmt::print(stderr, "rd sim: --cut-link {}: expected ID@SECONDS\n", text);
+            return 2;
+        }
+        mc.cuts.push_back(*c);
+    }
+
+    std::optional<loop::DirectRecorder> recorder;
+    if (!o.record.empty()) {
+        auto w = log::LogWriter::create(o.record);
+        if (!w) {
+            fmt::print(stderr, "rd sim: {}\n", w.message());
+            return 1;
+        }
+        recorder.emplace(std::move(w.value()));
+    }
+    std::array<sim::TeamSetup, 2> setups;
+    for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+        sim::TeamSetup& s = setups[static_cast<std::size_t>(team)];
+        s.host = host;
+        s.host.team.color = team;
+        // Blue starts on the -x half (blue_team_on_positive_half false until half time).
+        s.host.team.our_goal_on_positive_x = team == TeamColor::Yellow;
+        s.host.radio.team_id = mc.world.radio_team_id[static_cast<std::size_t>(team)];
+        std::string error;
+        if (team == ours || o.opponent == "playbook") {
+            s.controller = make_controller("engine", s.host, error);
+        } else {
+            s.controller = std::make_unique<sim::ScriptedOpponent>();
+        }
+        if (!s.controller) {
+            fmt::print(stderr, "rd sim: {}\n", error);
+            return 2;
+        }
+        if (team == ours && recorder) s.recorder = &*recorder;
+    }
+    if (!o.headless) fmt::print(stderr, "rd sim: no view yet (issue 12); running as with --headless\n");
+    auto match = sim::Match::create(mc, std::move(setups), ours);
+    if (!match) {
+        fmt::print(stderr, "rd sim: {}\n", match.message());
+        return 1;
+    }
+    auto progress = [&](const sim::Progress& p) {
+        if (o.quiet) return;
+        fmt::print(stderr, "t {:7.1f} s  yellow {} : {} blue  {} / {}  {:.1f}x real time\n", p.t_s, p.yellow, p.blue,
+                   referee::name(p.stage), referee::name(p.command), p.wall_s > 0.0 ? p.t_s / p.wall_s : 0.0);
+    };
+    auto result = match.value()->run(progress);
+    if (!result) {
+        fmt::print(stderr, "rd sim: {}\n", result.message());
+        return 1;
+    }
+    if (recorder) {
+        if (auto r = recorder->close(); !r) {
+            fmt::print(stderr, "rd sim: recording: {}\n", r.message());
+            return 1;
+        }
+    }
+    const sim::MatchResult& r = result.value();
+    const auto& y = r.teams[0];
+    const auto& b = r.teams[1];
+    fmt::print("final score: yellow {} : {} blue  (ours: {}, opponent: {})\n", y.goals, b.goals, color_name(ours),
+               o.opponent);
+    print_team("yellow", y);
+    print_team("blue", b);
+    fmt::print("simulated {:.1f} s in {:.1f} s wall: {:.1f}x real time\n", r.simulated_s, r.wall_s,
+               r.wall_s > 0.0 ? r.simulated_s / r.wall_s : 0.0);
+    const auto& l = r.latency;
+    fmt::print(
+        "latency (ours, {} samples): capture -> host {:.1f} ms, host -> robot decoded {:.1f} ms, capture -> wheels "
+        "{:.1f} ms (p95 {:.1f}); host compute {:.0f} us per frame (both teams, wall)\n",
+        l.samples, l.mean.capture_to_host_ms, l.mean.host_to_robot_ms, l.mean.to_wheels_ms, l.to_wheels_p95_ms,
+        l.host_wall_us_per_frame);
+    for (const auto& c : r.cuts) {
+        fmt::print("link cut: robot {} at {:.2f} s ({:.2f} m/s): failsafe after {}, stopped after {}\n", c.cut.robot_id,
+                   c.cut.at_s, c.speed_at_cut_mps,
+                   c.failsafe_after_s ? fmt::format("{:.3f} s", *c.failsafe_after_s) : "never",
+                   c.stopped_after_s ? fmt::format("{:.3f} s", *c.stopped_after_s) : "never");
+    }
+    if (!o.json.empty()) {
+        nlohmann::ordered_json j;
+        j["seed"] = o.seed;
+        j["duration_s"] = o.duration_s;
+        j["blue"] = team_json(b);
+        j["yellow"] = team_json(y);
+        j["ours"] = color_name(ours);
+        j["opponent"] = o.opponent;
+        j["field"] = o.field;
+        j["robots_per_team"] = field->robots_per_team;
+        j["winner"] = y.goals == b.goals ? "draw" : (y.goals > b.goals ? "yellow" : "blue");
+        j["simulated_s"] = std::round(r.simulated_s * 1e3) / 1e3;
+        j["latency_ms"] = {{"samples", l.samples},
+                           {"capture_to_host", std::round(l.mean.capture_to_host_ms * 1e3) / 1e3},
+                           {"host_to_robot", std::round(l.mean.host_to_robot_ms * 1e3) / 1e3},
+                           {"capture_to_wheels", std::round(l.mean.to_wheels_ms * 1e3) / 1e3},
+                           {"capture_to_wheels_p95", std::round(l.to_wheels_p95_ms * 1e3) / 1e3}};
+        nlohmann::ordered_json cuts = nlohmann::ordered_json::array();
+        for (const auto& c : r.cuts) {
+            nlohmann::ordered_json cj;
+            cj["robot"] = c.cut.robot_id;
+            cj["at_s"] = c.cut.at_s;
+            cj["speed_at_cut_mps"] = std::round(c.speed_at_cut_mps * 1e3) / 1e3;
+            cj["failsafe_after_s"] = c.failsafe_after_s ? nlohmann::ordered_json(*c.failsafe_after_s) : nullptr;
+            cj["stopped_after_s"] = c.stopped_after_s ? nlohmann::ordered_json(*c.stopped_after_s) : nullptr;
+            cuts.push_back(cj);
+        }
+        j["link_cuts"] = cuts;
+        j["command_digest"] = fmt::format("{:016x}", r.command_digest[static_cast<std::size_t>(ours)]);
+        std::ofstream f(o.json);
+        f << j.dump(2) << "\n";
+        if (!f) {
+            fmt::print(stderr, "rd sim: cannot write {}\n", o.json);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+}  // namespace rd::app

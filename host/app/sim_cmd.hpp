@@ -1,0 +1,42 @@
+#pragma once
+// `rd sim`: a whole match on this machine (the built-in simulator, host/sim).
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rd/config/host_config.hpp"
+
+namespace rd::app {
+
+struct SimOptions {
+    double duration_s = 300.0;
+    bool headless = false;
+    std::optional<double> speed;  // default: 0 with --headless, else 1
+    std::uint64_t seed = 1;
+    std::string opponent = "scripted";
+    std::optional<std::string> team;
+    std::string json;
+    std::string record;
+    std::string field = "division-b";
+    std::optional<int> robots;
+    std::optional<std::string> playbook;
+    int camera_columns = 2;
+    int camera_rows = 2;
+    double vision_rate_hz = 60.0;
+    double vision_noise_m = 0.002;
+    double vision_latency_s = 0.010;
+    double vision_drop = 0.0;
+    double radio_loss = 0.0;
+    std::vector<std::string> publish_vision;
+    std::vector<std::string> publish_referee;
+    std::vector<std::string> cut_links;  // ID@SECONDS, our team
+    double progress_every_s = 10.0;
+    bool quiet = false;
+};
+
+CLI::App* add_sim_command(CLI::App& app, SimOptions& options);
+int run_sim(const SimOptions& options, config::HostConfig host);
+
+}  // namespace rd::app

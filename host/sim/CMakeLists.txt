@@ -1,0 +1,21 @@
+# The built-in simulator: the field on Bullet, firmware-in-the-loop robots (boards/sim),
+# SSL-Vision and the game controller on UDP, both teams' host pipelines, rd sim's match.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)  # libbullet-dev
+
+add_library(rd_sim_physics STATIC src/field_config.cpp src/physics.cpp src/sim_world.cpp)
+target_include_directories(rd_sim_physics PUBLIC include)
+target_link_libraries(rd_sim_physics PUBLIC rd_board_sim rd_vision Eigen3::Eigen PRIVATE PkgConfig::BULLET)
+rd_target_defaults(rd_sim_physics)
+
+add_library(rd_sim STATIC
+    src/game_controller.cpp
+    src/match.cpp
+    src/match_stats.cpp
+    src/scripted_opponent.cpp
+    src/team_host.cpp
+    src/udp_sender.cpp
+    src/vision_emitter.cpp)
+target_include_directories(rd_sim PUBLIC include)
+target_link_libraries(rd_sim PUBLIC rd_sim_physics rd_loop rd_radio rd_referee rd_vision rd_soccer_decision rd_config)
+rd_target_defaults(rd_sim)

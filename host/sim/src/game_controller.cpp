@@ -1,0 +1,348 @@
+#include "rd/sim/game_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rd::sim {
+
+namespace {
+
+using referee::Command;
+using referee::GameEventType;
+using referee::Stage;
+
+constexpr double kRobotRadius_m = 0.089;
+constexpr double kContact_m = 0.008;       // ball surface to robot hull, counted as a touch
+constexpr double kTouchHeight_m = 0.15;    // a ball higher flies over the robots
+constexpr double kPlacementInset_m = 0.2;  // free kicks after the ball went out
+constexpr std::int64_t kCheckPeriodNs = 10'000'000;
+
+std::int64_t ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+TeamColor other(TeamColor t) { return t == TeamColor::Yellow ? TeamColor::Blue : TeamColor::Yellow; }
+Command for_team(TeamColor t, Command yellow, Command blue) { return t == TeamColor::Yellow ? yellow : blue; }
+double sign_of(double v) { return v < 0.0 ? -1.0 : 1.0; }
+
+}  // namespace
+
+GameController::GameController(const FieldConfig& field, const GameConfig& config, double epoch_s)
+    : field_(field), config_(config), epoch_s_(epoch_s) {
+    msg_.stage = Stage::NormalFirstHalfPre;
+    msg_.command = Command::Halt;
+    msg_.source_identifier = "rd-sim";
+    msg_.match_type = referee::MatchType::Friendly;
+    msg_.yellow.name = config.names[0];
+    msg_.blue.name = config.names[1];
+    for (referee::TeamInfo* t : {&msg_.yellow, &msg_.blue}) {
+        t->goalkeeper_id = config.keeper_id;
+        t->can_place_ball = false;  // the controller places the ball
+        t->foul_counter = 0;
+        t->max_allowed_bots = static_cast<std::uint32_t>(field.robots_per_team);
+        t->timeouts_left = 4;
+        t->timeout_time_us = 300'000'000;
+    }
+    pending_ = Pending::Stop;
+    pending_at_ns_ = ns(0.5);
+    pending_team_ = config.first_kickoff;
+    const std::size_t robots = 2 * field.robots_per_team;
+    touching_.assign(robots, 0);
+    fouled_.assign(robots, 0);
+}
+
+double GameController::attack_sign(TeamColor t) const {
+    const bool blue_defends_positive = blue_positive_;
+    const bool defends_positive = t == TeamColor::Blue ? blue_defends_positive : !blue_defends_positive;
+    return defends_positive ? -1.0 : 1.0;
+}
+
+void GameController::command(Command c, std::int64_t now_ns) {
+    msg_.command = c;
+    ++msg_.command_counter;
+    msg_.command_timestamp_us = static_cast<std::uint64_t>(epoch_s_ * 1e6) + static_cast<std::uint64_t>(now_ns / 1000);
+    if (c == Command::NormalStart || c == Command::ForceStart || c == Command::DirectFreeBlue ||
+        c == Command::DirectFreeYellow)
+        msg_.game_events.clear();
+    if (c == Command::Stop || c == Command::Halt) {
+        stoppage_ns_ = now_ns;
+        std::fill(fouled_.begin(), fouled_.end(), 0);
+    }
+    changed_ = true;
+}
+
+void GameController::stop_play(std::int64_t now_ns, const referee::GameEvent& event) {
+    running_ = false;
+    kick_pending_ = false;
+    if (msg_.game_events.size() < referee::kMaxGameEvents) msg_.game_events.push_back(event);
+    msg_.status_message = std::string(referee::name(event.type));
+    command(Command::Stop, now_ns);
+}
+
+void GameController::free_kick_after_stop(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m) {
+    msg_.designated_position_m = place_m;
+    msg_.next_command = for_team(team, Command::DirectFreeYellow, Command::DirectFreeBlue);
+    place_later_ = {now_ns + ns(0.5 * config_.stop_s), place_m};
+    pending_ = Pending::FreeKick;
+    pending_team_ = team;
+    pending_at_ns_ = now_ns + ns(config_.stop_s);
+}
+
+void GameController::foul(TeamColor by, GameEventType type, std::uint8_t robot, const Eigen::Vector2d& where) {
+    TeamCounters& c = counters_[static_cast<std::size_t>(by)];
+    ++c.fouls;
+    referee::TeamInfo& info = by == TeamColor::Yellow ? msg_.yellow : msg_.blue;
+    info.foul_counter = info.foul_counter.value_or(0) + 1;
+    referee::GameEvent e;
+    e.type = type;
+    e.team = by;
+    e.robot = robot;
+    e.location_m = where;
+    if (msg_.game_events.size() < referee::kMaxGameEvents) msg_.game_events.push_back(e);
+    changed_ = true;
+}
+
+bool GameController::in_defense_area(const Eigen::Vector2d& p, double sign, double margin) const {
+    const double depth_from_line = 0.5 * field_.length_m - sign * p.x();
+    return std::abs(p.y()) < 0.5 * field_.penalty_width_m + margin &&
+           depth_from_line < field_.penalty_depth_m + margin && depth_from_line > -field_.boundary_width_m;
+}
+
+Eigen::Vector2d GameController::outside_defense_area(const Eigen::Vector2d& p, double sign) const {
+    return {sign * (0.5 * field_.length_m - field_.penalty_depth_m - 0.3),
+            std::clamp(p.y(), -0.5 * field_.penalty_width_m, 0.5 * field_.penalty_width_m)};
+}
+
+void GameController::detect_touches(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots,
+                                    const std::vector<KickRecord>& kicks) {
+    const double reach = kRobotRadius_m + 0.0215 + kContact_m;
+    for (std::size_t i = 0; i < robots.size() && i < touching_.size(); ++i) {
+        const TruthRobot& r = robots[i];
+        const bool kicked = std::any_of(kicks.begin(), kicks.end(),
+                                        [&](const KickRecord& k) { return k.team == r.team && k.robot_id == r.id; });
+        const bool contact = ball.pos_m.z() < kTouchHeight_m && (ball.pos_m.head<2>() - r.state.pos_m).norm() < reach;
+        const bool fresh = (contact && touching_[i] == 0) || kicked;
+        touching_[i] = contact ? 1 : 0;
+        if (!fresh) continue;
+        const Touch t{now_ns, r.team, r.id, ball.pos_m.head<2>(), running_ || kick_pending_};
+        touches_.push_back(t);
+        last_touch_ = t;
+        if (!t.in_play) continue;
+        const double own = -attack_sign(r.team);
+        if (r.id != config_.keeper_id && in_defense_area(r.state.pos_m, own, kRobotRadius_m)) {
+            foul(r.team, GameEventType::DefenderInDefenseArea, r.id, r.state.pos_m);
+            stop_play(now_ns, msg_.game_events.back());
+            free_kick_after_stop(now_ns, other(r.team), outside_defense_area(ball.pos_m.head<2>(), own));
+            return;
+        }
+        if (in_defense_area(r.state.pos_m, attack_sign(r.team), kRobotRadius_m)) {
+            foul(r.team, GameEventType::AttackerTouchedBallInDefenseArea, r.id, r.state.pos_m);
+            stop_play(now_ns, msg_.game_events.back());
+            free_kick_after_stop(now_ns, other(r.team),
+                                 outside_defense_area(ball.pos_m.head<2>(), attack_sign(r.team)));
+            return;
+        }
+    }
+}
+
+void GameController::check_running(std::int64_t now_ns, const BallState& ball) {
+    const Eigen::Vector2d p = ball.pos_m.head<2>();
+    const double r = 0.0215;
+    const double hl = 0.5 * field_.length_m;
+    const double hw = 0.5 * field_.width_m;
+    if (kick_pending_) {
+        if ((p - kick_spot_m).norm() > referee::kBallMovedDistance_m) {
+            kick_pending_ = false;
+            running_ = true;
+        } else if (now_ns - kick_allowed_ns_ > ns(config_.kick_timeout_s)) {
+            kick_pending_ = false;
+            running_ = true;
+            command(Command::ForceStart, now_ns);
+        }
+    }
+    const TeamColor last = last_touch_ ? last_touch_->team : kicker_;
+    if (std::abs(p.x()) > hl + r && std::abs(p.y()) < 0.5 * field_.goal_width_m &&
+        ball.pos_m.z() < field_.goal_height_m) {
+        const double side = sign_of(p.x());
+        const TeamColor scorer = attack_sign(TeamColor::Blue) == side ? TeamColor::Blue : TeamColor::Yellow;
+        referee::GameEvent e;
+        e.type = GameEventType::Goal;
+        e.team = scorer;
+        e.kicking_team = last;
+        if (last_touch_) {
+            e.robot = last_touch_->id;
+            e.kick_location_m = last_touch_->where_m;
+        }
+        e.location_m = p;
+        ++(scorer == TeamColor::Yellow ? msg_.yellow : msg_.blue).score;
+        stop_play(now_ns, e);
+        msg_.designated_position_m = Eigen::Vector2d(0.0, 0.0);
+        msg_.next_command = for_team(other(scorer), Command::PrepareKickoffYellow, Command::PrepareKickoffBlue);
+        pending_ = Pending::Prepare;
+        pending_team_ = other(scorer);
+        pending_at_ns_ = now_ns + ns(config_.stop_s);
+        return;
+    }
+    const bool over_touch = std::abs(p.y()) > hw + r;
+    const bool over_goal = std::abs(p.x()) > hl + r;
+    if (!over_touch && !over_goal) return;
+    referee::GameEvent e;
+    e.type = over_touch ? GameEventType::BallLeftFieldTouchLine : GameEventType::BallLeftFieldGoalLine;
+    e.team = last;
+    if (last_touch_) e.robot = last_touch_->id;
+    e.location_m = p;
+    stop_play(now_ns, e);
+    const double x = over_touch ? std::clamp(p.x(), -hl + kPlacementInset_m, hl - kPlacementInset_m)
+                                : sign_of(p.x()) * (hl - kPlacementInset_m);
+    free_kick_after_stop(now_ns, other(last), {x, sign_of(p.y()) * (hw - kPlacementInset_m)});
+}
+
+void GameController::check_stopped(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots) {
+    if (now_ns - stoppage_ns_ < ns(config_.grace_s)) return;
+    const bool stop = msg_.command == Command::Stop;
+    const bool kick_wait = kick_pending_;
+    if (!stop && !kick_wait && msg_.command != Command::PrepareKickoffBlue &&
+        msg_.command != Command::PrepareKickoffYellow)
+        return;
+    const Eigen::Vector2d b = ball.pos_m.head<2>();
+    for (std::size_t i = 0; i < robots.size() && i < fouled_.size(); ++i) {
+        const TruthRobot& r = robots[i];
+        TeamCounters& c = counters_[static_cast<std::size_t>(r.team)];
+        const double distance = (r.state.pos_m - b).norm() - kRobotRadius_m;
+        if (stop) {
+            if (distance < config_.stop_distance_m) ++c.legality.stop_distance;
+            if (r.state.vel_mps.norm() > config_.stop_speed_mps) {
+                ++c.legality.stop_speed;
+                if (fouled_[i] == 0) {
+                    fouled_[i] = 1;
+                    foul(r.team, GameEventType::BotTooFastInStop, r.id, r.state.pos_m);
+                }
+            }
+        }
+        if (in_defense_area(r.state.pos_m, attack_sign(r.team), config_.defense_distance_m + kRobotRadius_m)) {
+            ++c.legality.defense_area;
+            if (fouled_[i] == 0) {
+                fouled_[i] = 1;
+                foul(r.team, GameEventType::AttackerTooCloseToDefenseArea, r.id, r.state.pos_m);
+            }
+        }
+        if (kick_wait && r.team != kicker_ && distance < config_.stop_distance_m && fouled_[i] == 0 &&
+            now_ns - kick_allowed_ns_ > ns(config_.grace_s)) {
+            fouled_[i] = 1;
+            foul(r.team, GameEventType::DefenderTooCloseToKickPoint, r.id, r.state.pos_m);
+        }
+    }
+}
+
+void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball) {
+    (void)ball;
+    if (place_later_ && now_ns >= place_later_->first) {
+        placement_ = place_later_->second;
+        place_later_.reset();
+    }
+    const bool in_half = msg_.stage == Stage::NormalFirstHalf || msg_.stage == Stage::NormalSecondHalf;
+    if (in_half && now_ns >= stage_end_ns_) {
+        running_ = false;
+        kick_pending_ = false;
+        place_later_.reset();
+        if (msg_.stage == Stage::NormalFirstHalf) {
+            msg_.stage = Stage::NormalHalfTime;
+            pending_ = Pending::SecondHalf;
+            pending_at_ns_ = now_ns + ns(config_.half_time_s);
+        } else {
+            msg_.stage = Stage::PostGame;
+            pending_ = Pending::None;
+        }
+        msg_.stage_time_left_us.reset();
+        command(Command::Halt, now_ns);
+        return;
+    }
+    if (pending_ == Pending::None || now_ns < pending_at_ns_) return;
+    const Pending what = pending_;
+    pending_ = Pending::None;
+    switch (what) {
+        case Pending::None: break;
+        case Pending::Stop:
+            command(Command::Stop, now_ns);
+            pending_ = Pending::Prepare;
+            pending_at_ns_ = now_ns + ns(1.0);
+            break;
+        case Pending::Prepare:
+            placement_ = Eigen::Vector2d(0.0, 0.0);
+            msg_.designated_position_m = Eigen::Vector2d(0.0, 0.0);
+            msg_.next_command = Command::NormalStart;
+            command(for_team(pending_team_, Command::PrepareKickoffYellow, Command::PrepareKickoffBlue), now_ns);
+            pending_ = Pending::Start;
+            pending_at_ns_ = now_ns + ns(config_.prepare_s);
+            break;
+        case Pending::Start:
+            if (msg_.stage == Stage::NormalFirstHalfPre || msg_.stage == Stage::NormalSecondHalfPre) {
+                msg_.stage = msg_.stage == Stage::NormalFirstHalfPre ? Stage::NormalFirstHalf : Stage::NormalSecondHalf;
+                stage_end_ns_ = now_ns + ns(config_.half_s);
+            }
+            msg_.next_command.reset();
+            command(Command::NormalStart, now_ns);
+            kick_pending_ = true;
+            kicker_ = pending_team_;
+            kick_spot_m = Eigen::Vector2d(0.0, 0.0);
+            kick_allowed_ns_ = now_ns;
+            break;
+        case Pending::FreeKick:
+            msg_.next_command.reset();
+            command(for_team(pending_team_, Command::DirectFreeYellow, Command::DirectFreeBlue), now_ns);
+            kick_pending_ = true;
+            kicker_ = pending_team_;
+            kick_spot_m = msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0));
+            kick_allowed_ns_ = now_ns;
+            break;
+        case Pending::SecondHalf:
+            msg_.stage = Stage::NormalSecondHalfPre;
+            blue_positive_ = !blue_positive_;
+            command(Command::Stop, now_ns);
+            pending_ = Pending::Prepare;
+            pending_team_ = other(config_.first_kickoff);
+            pending_at_ns_ = now_ns + ns(1.0);
+            break;
+    }
+}
+
+void GameController::update(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots,
+                            const std::vector<KickRecord>& kicks) {
+    if (finished()) return;
+    detect_touches(now_ns, ball, robots, kicks);
+    if (running_ || kick_pending_) check_running(now_ns, ball);
+    if (now_ns - last_check_ns_ >= kCheckPeriodNs) {
+        last_check_ns_ = now_ns;
+        check_stopped(now_ns, ball, robots);
+    }
+    advance_schedule(now_ns, ball);
+}
+
+std::optional<Eigen::Vector2d> GameController::take_ball_placement() {
+    auto p = placement_;
+    placement_.reset();
+    return p;
+}
+
+std::vector<Touch> GameController::take_touches() {
+    std::vector<Touch> out;
+    out.swap(touches_);
+    return out;
+}
+
+bool GameController::message_due(std::int64_t now_ns) const {
+    return changed_ || now_ns - last_message_ns_ >= ns(config_.message_period_s);
+}
+
+std::vector<std::uint8_t> GameController::message(std::int64_t now_ns) {
+    last_message_ns_ = now_ns;
+    changed_ = false;
+    msg_.packet_timestamp_us = static_cast<std::uint64_t>(epoch_s_ * 1e6) + static_cast<std::uint64_t>(now_ns / 1000);
+    msg_.blue_team_on_positive_half = blue_positive_;
+    const bool in_half = msg_.stage == Stage::NormalFirstHalf || msg_.stage == Stage::NormalSecondHalf;
+    if (in_half) msg_.stage_time_left_us = (stage_end_ns_ - now_ns) / 1000;
+    if (kick_pending_)
+        msg_.current_action_time_remaining_us = (kick_allowed_ns_ + ns(config_.kick_timeout_s) - now_ns) / 1000;
+    else
+        msg_.current_action_time_remaining_us.reset();
+    return referee::encode_referee(msg_);
+}
+
+}  // namespace rd::sim

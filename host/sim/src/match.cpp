@@ -1,0 +1,258 @@
+#include "rd/sim/match.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace rd::sim {
+
+namespace {
+
+constexpr std::int64_t kMsNs = 1'000'000;
+constexpr double kStoppedSpeed_mps = 0.05;
+constexpr std::size_t kMaxLatencySamples = 200'000;
+
+std::size_t at(TeamColor t) { return static_cast<std::size_t>(t); }
+std::int64_t epoch_ns() { return static_cast<std::int64_t>(kEpoch_s) * 1'000'000'000; }
+
+}  // namespace
+
+GameConfig game_for_duration(double duration_s, GameConfig g) {
+    // Before each half: 1.5 s (first) / 1 s (second) of STOP, then the kickoff's preparation.
+    g.half_time_s = duration_s >= 60.0 ? g.half_time_s : 1.0;
+    const double overhead = g.half_time_s + 2.5 + 2.0 * g.prepare_s;
+    g.half_s = std::max(1.0, 0.5 * (duration_s - overhead));
+    return g;
+}
+
+Match::Match(const MatchConfig& config) : config_(config), clock_(epoch_ns()) {}
+
+Result<std::unique_ptr<Match>, MatchError> Match::create(const MatchConfig& config, std::array<TeamSetup, 2> setups,
+                                                         TeamColor latency_team) {
+    std::unique_ptr<Match> m(new Match(config));
+    m->latency_team_ = latency_team;
+    m->world_ = std::make_unique<SimWorld>(config.world);
+    m->vision_ = std::make_unique<VisionEmitter>(config.world.field, config.world.ball, config.vision,
+                                                 config.world.seed, kEpoch_s);
+    m->gc_ = std::make_unique<GameController>(config.world.field, config.game, kEpoch_s);
+    m->stats_ = std::make_unique<MatchStats>(config.world.field);
+    Match* self = m.get();
+    for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+        TeamSetup& s = setups[at(team)];
+        s.color = team;
+        if (team == latency_team) {
+            auto user = s.hooks.on_tick;
+            s.hooks.on_tick = [self, user](const world::Snapshot& snap, const soccer::Decision& d,
+                                           const loop::CommandBatch& b) {
+                if (self->sent_.size() < 64) {
+                    const auto capture = static_cast<std::int64_t>(std::llround((snap.t_capture_s - kEpoch_s) * 1e9));
+                    self->sent_.push_back({b.frame.sequence, capture, b.sent_ns - epoch_ns()});
+                }
+                if (user) user(snap, d, b);
+            };
+        }
+        auto host = TeamHost::open(*m->world_, std::move(s), m->clock_);
+        if (!host)
+            return fail(MatchError::Setup,
+                        std::string(team == TeamColor::Yellow ? "yellow" : "blue") + ": " + host.message());
+        m->teams_[at(team)] = std::move(host.value());
+        auto v = UdpSender::open("127.0.0.1", m->teams_[at(team)]->vision_port());
+        auto r = UdpSender::open("127.0.0.1", m->teams_[at(team)]->referee_port());
+        if (!v || !r) return fail(MatchError::Setup, std::string("udp: ") + (v ? r.message() : v.message()));
+        m->vision_out_[at(team)].push_back(std::move(v.value()));
+        m->referee_out_[at(team)].push_back(std::move(r.value()));
+    }
+    for (const auto& a : config.publish_vision) {
+        auto s = UdpSender::open(a);
+        if (!s) return fail(MatchError::Setup, "--publish-vision: " + s.message());
+        m->publish_vision_.push_back(std::move(s.value()));
+    }
+    for (const auto& a : config.publish_referee) {
+        auto s = UdpSender::open(a);
+        if (!s) return fail(MatchError::Setup, "--publish-referee: " + s.message());
+        m->publish_referee_.push_back(std::move(s.value()));
+    }
+    for (const LinkCut& c : config.cuts) {
+        if (c.robot_id >= config.world.field.robots_per_team)
+            return fail(MatchError::Setup, "a link cut names no robot on the field");
+        m->cuts_.push_back({c, 0.0, std::nullopt, std::nullopt});
+    }
+    m->link_state_.assign(2 * config.world.field.robots_per_team, 0);
+    m->place_start();
+    m->world_->power_on();
+    return m;
+}
+
+void Match::place_start() {
+    const FieldConfig& f = config_.world.field;
+    const std::size_t n = f.robots_per_team;
+    for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+        const double own = -gc_->attack_sign(team);  // the side of our goal
+        for (std::size_t id = 0; id < n; ++id) {
+            Eigen::Vector2d p;
+            if (id == 0) {
+                p = {own * (0.5 * f.length_m - 0.15), 0.0};
+            } else {
+                const double row = static_cast<double>((id - 1) % 2);
+                const double k = static_cast<double>(id - 1) / std::max<double>(1.0, static_cast<double>(n - 2));
+                p = {own * (0.5 + (0.25 + 0.25 * row) * 0.5 * f.length_m * 0.8), (k - 0.5) * (f.width_m - 1.0)};
+            }
+            world_->place_robot(team, id, p, own > 0 ? 3.14159265358979 : 0.0);
+        }
+    }
+    world_->physics().place_ball({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
+}
+
+const std::vector<TruthRobot>& Match::truth() {
+    truth_.clear();
+    for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue})
+        for (std::size_t id = 0; id < world_->robots_per_team(); ++id)
+            truth_.push_back({team, static_cast<std::uint8_t>(id), world_->robot_state(team, id)});
+    return truth_;
+}
+
+Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
+    std::array<std::size_t, 2> count{};
+    auto send_all = [&](const OutgoingPacket& p, std::array<std::vector<UdpSender>, 2>& to,
+                        std::vector<UdpSender>& publish) -> Result<Ok, MatchError> {
+        for (std::size_t t = 0; t < 2; ++t) {
+            if (auto s = to[t].front().send(p.bytes); !s) return fail(MatchError::Run, s.message());
+            ++count[t];
+        }
+        for (UdpSender& u : publish) (void)u.send(p.bytes);  // nobody listening is no error
+        return Ok{};
+    };
+    std::size_t due = 0;
+    while (due < vision_pending_.size() && vision_pending_[due].deliver_ns <= now_ns) ++due;
+    for (std::size_t i = 0; i < due; ++i)
+        if (auto s = send_all(vision_pending_[i], vision_out_, publish_vision_); !s) return s;
+    vision_pending_.erase(vision_pending_.begin(), vision_pending_.begin() + static_cast<std::ptrdiff_t>(due));
+    if (gc_->message_due(now_ns)) {
+        const OutgoingPacket p{now_ns, gc_->message(now_ns)};
+        if (auto s = send_all(p, referee_out_, publish_referee_); !s) return s;
+    }
+    if (count[0] + count[1] == 0) return Ok{};
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t t = 0; t < 2; ++t)
+        if (auto r = teams_[t]->receive(count[t]); !r) return fail(MatchError::Run, r.message());
+    host_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (due > 0) ++frames_;
+    return Ok{};
+}
+
+void Match::watch_latency(std::int64_t now_ns) {
+    if (sent_.empty()) return;
+    const simboard::SimRobot& r = world_->robot(latency_team_, 1 % world_->robots_per_team());
+    if (!r.powered()) return;
+    const std::uint16_t seq = r.firmware().link().status().last_sequence;
+    for (auto it = sent_.begin(); it != sent_.end();) {
+        // Decoded: this one, or a newer one that replaced it in the modem.
+        if (static_cast<std::int16_t>(seq - it->sequence) >= 0) {
+            if (seq == it->sequence && latency_.size() < kMaxLatencySamples) {
+                LatencySample s;
+                s.capture_to_host_ms = static_cast<double>(it->delivered_ns - it->capture_ns) * 1e-6;
+                s.host_to_robot_ms = static_cast<double>(now_ns - it->delivered_ns) * 1e-6;
+                s.to_wheels_ms = static_cast<double>(now_ns + kMsNs - it->capture_ns) * 1e-6;
+                latency_.push_back(s);
+            }
+            it = sent_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+}
+
+Result<MatchResult, MatchError> Match::run(const std::function<void(const Progress&)>& progress) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const auto end_ns = static_cast<std::int64_t>(std::llround(config_.duration_s * 1e9)) + 2'000'000'000;
+    double next_progress_s = config_.progress_every_s;
+    std::vector<std::uint8_t> cut_done(cuts_.size(), 0);
+    while (!gc_->finished() && world_->now_ns() < end_ns) {
+        world_->step_ms();
+        const std::int64_t now = world_->now_ns();
+        const double t_s = static_cast<double>(now) * 1e-9;
+        clock_.set(epoch_ns() + now);
+        const std::vector<TruthRobot>& robots = truth();
+        const BallState ball = world_->physics().ball();
+        const std::vector<KickRecord> kicks = world_->take_kicks();
+        for (const KickRecord& k : kicks) {
+            const Eigen::Vector2d from = world_->robot_state(k.team, k.robot_id).pos_m;
+            stats_->on_kick(k, from, gc_->attack_sign(k.team));
+        }
+        gc_->update(now, ball, robots, kicks);
+        for (const Touch& t : gc_->take_touches()) stats_->on_touch(t);
+        stats_->on_ms(*gc_, ball, robots);
+        if (const auto p = gc_->take_ball_placement()) world_->physics().place_ball({p->x(), p->y(), 0.0}, {0, 0, 0});
+        if (vision_->due(now)) vision_->capture(now, ball, robots, vision_pending_);
+        if (auto d = deliver(now); !d) return fail(MatchError::Run, d.message());
+        for (auto& team : teams_)
+            if (auto r = team->poll_radio(clock_.now_ns()); !r) return fail(MatchError::Run, r.message());
+        // Link cuts and the failsafe.
+        for (std::size_t i = 0; i < cuts_.size(); ++i) {
+            CutResult& c = cuts_[i];
+            if (cut_done[i] == 0 && t_s >= c.cut.at_s) {
+                cut_done[i] = 1;
+                world_->set_link_cut(c.cut.team, c.cut.robot_id, true);
+                c.speed_at_cut_mps = world_->robot_state(c.cut.team, c.cut.robot_id).vel_mps.norm();
+            }
+            if (cut_done[i] == 0) continue;
+            const auto& fw = world_->robot(c.cut.team, c.cut.robot_id).firmware();
+            if (!c.failsafe_after_s && fw.link().status().state == fw::LinkState::Lost)
+                c.failsafe_after_s = t_s - c.cut.at_s;
+            if (c.failsafe_after_s && !c.stopped_after_s &&
+                world_->robot_state(c.cut.team, c.cut.robot_id).vel_mps.norm() < kStoppedSpeed_mps)
+                c.stopped_after_s = t_s - c.cut.at_s;
+        }
+        if (now % (10 * kMsNs) == 0) {
+            for (std::size_t k = 0; k < robots.size(); ++k) {
+                const simboard::SimRobot& r = world_->robot(robots[k].team, robots[k].id);
+                if (!r.powered()) continue;
+                const auto state = static_cast<std::uint8_t>(r.firmware().link().status().state);
+                if (state == static_cast<std::uint8_t>(fw::LinkState::Lost) && link_state_[k] != state)
+                    stats_->on_failsafe(robots[k].team);
+                link_state_[k] = state;
+            }
+        }
+        watch_latency(now);
+        if (progress && t_s >= next_progress_s) {
+            next_progress_s += config_.progress_every_s;
+            const auto& m = gc_->state();
+            progress({t_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
+                      m.yellow.score, m.blue.score, m.stage, m.command});
+        }
+        if (config_.speed > 0.0 && now % (10 * kMsNs) == 0)
+            std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(t_s / config_.speed));
+    }
+    for (auto& team : teams_) team->finish();
+    MatchResult out;
+    for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+        out.teams[at(team)] = stats_->result(team, *gc_);
+        out.command_digest[at(team)] = teams_[at(team)]->loop_stats().command_digest;
+        out.snapshots[at(team)] = teams_[at(team)]->loop_stats().snapshots;
+    }
+    out.simulated_s = static_cast<double>(world_->now_ns()) * 1e-9;
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    out.cuts = cuts_;
+    LatencySummary& l = out.latency;
+    l.samples = latency_.size();
+    if (!latency_.empty()) {
+        std::vector<double> wheels;
+        for (const LatencySample& s : latency_) {
+            l.mean.capture_to_host_ms += s.capture_to_host_ms;
+            l.mean.host_to_robot_ms += s.host_to_robot_ms;
+            l.mean.to_wheels_ms += s.to_wheels_ms;
+            wheels.push_back(s.to_wheels_ms);
+        }
+        const auto n = static_cast<double>(latency_.size());
+        l.mean.capture_to_host_ms /= n;
+        l.mean.host_to_robot_ms /= n;
+        l.mean.to_wheels_ms /= n;
+        std::sort(wheels.begin(), wheels.end());
+        l.to_wheels_p95_ms = wheels[static_cast<std::size_t>(0.95 * (n - 1))];
+    }
+    l.host_wall_us_per_frame = frames_ == 0 ? 0.0 : host_wall_s_ / static_cast<double>(frames_) * 1e6;
+    return out;
+}
+
+}  // namespace rd::sim

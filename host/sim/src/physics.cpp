@@ -1,0 +1,256 @@
+#include "rd/sim/physics.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+namespace rd::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kHullPointsPerRing = 32;
+
+// The robot's hull: a 178 mm circle cut by the flat front, at the floor and the top.
+std::unique_ptr<btConvexHullShape> robot_hull(const RobotBody& b) {
+    auto hull = std::make_unique<btConvexHullShape>();
+    const double front_half_angle = std::acos(b.front_m / b.radius_m);
+    for (const double z : {-0.5 * b.height_m, 0.5 * b.height_m}) {
+        for (int k = 0; k < kHullPointsPerRing; ++k) {
+            const double a = front_half_angle + (2.0 * kPi - 2.0 * front_half_angle) * k / (kHullPointsPerRing - 1);
+            hull->addPoint(btVector3(static_cast<btScalar>(b.radius_m * std::cos(a)),
+                                     static_cast<btScalar>(b.radius_m * std::sin(a)), static_cast<btScalar>(z)),
+                           false);
+        }
+    }
+    hull->recalcLocalAabb();
+    return hull;
+}
+
+btScalar s(double v) { return static_cast<btScalar>(v); }
+
+}  // namespace
+
+struct Physics::Bullet {
+    btDefaultCollisionConfiguration config;
+    btCollisionDispatcher dispatcher{&config};
+    btDbvtBroadphase broadphase;
+    btSequentialImpulseConstraintSolver solver;
+    btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+    std::vector<std::unique_ptr<btCollisionShape>> shapes;
+    std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
+    std::vector<std::unique_ptr<btRigidBody>> statics;
+    std::vector<std::unique_ptr<btRigidBody>> robots;
+    std::unique_ptr<btRigidBody> ball;
+    std::vector<std::optional<btVector3>> holds;  // per robot, this step
+
+    btRigidBody& add_static(std::unique_ptr<btCollisionShape> shape, const btVector3& at, double restitution,
+                            double friction) {
+        btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+        info.m_startWorldTransform.setOrigin(at);
+        info.m_restitution = s(restitution);
+        info.m_friction = s(friction);
+        auto body = std::make_unique<btRigidBody>(info);
+        world.addRigidBody(body.get());
+        shapes.push_back(std::move(shape));
+        statics.push_back(std::move(body));
+        return *statics.back();
+    }
+    void add_box(const btVector3& half, const btVector3& at, double restitution) {
+        add_static(std::make_unique<btBoxShape>(half), at, restitution, 0.2);
+    }
+};
+
+Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& body, const BallParams& ball)
+    : field_(field), body_(body), ball_params_(ball), bullet_(std::make_unique<Bullet>()) {
+    auto& b = *bullet_;
+    b.world.setGravity(btVector3(0, 0, s(-9.81)));
+    // The floor: the ball's friction with it is modelled by hand (apply_ball_floor).
+    b.add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btVector3(0, 0, 0),
+                 ball.floor_restitution, 0.0);
+
+    const double hx = 0.5 * field.length_m + field.boundary_width_m;
+    const double hy = 0.5 * field.width_m + field.boundary_width_m;
+    const double t = 0.05;  // wall thickness
+    const double hz = 0.5 * field.wall_height_m;
+    b.add_box(btVector3(s(hx + 2 * t), s(t), s(hz)), btVector3(0, s(hy + t), s(hz)), ball.wall_restitution);
+    b.add_box(btVector3(s(hx + 2 * t), s(t), s(hz)), btVector3(0, s(-hy - t), s(hz)), ball.wall_restitution);
+    b.add_box(btVector3(s(t), s(hy), s(hz)), btVector3(s(hx + t), 0, s(hz)), ball.wall_restitution);
+    b.add_box(btVector3(s(t), s(hy), s(hz)), btVector3(s(-hx - t), 0, s(hz)), ball.wall_restitution);
+
+    // Each goal: a back wall and two side walls, goal_height high, open at the top.
+    const double gw = 0.5 * field.goal_wall_m;
+    const double gz = 0.5 * field.goal_height_m;
+    const double half_depth = 0.5 * field.goal_depth_m;
+    for (const double side : {-1.0, 1.0}) {
+        const double line = side * 0.5 * field.length_m;
+        b.add_box(btVector3(s(gw), s(0.5 * field.goal_width_m + 2 * gw), s(gz)),
+                  btVector3(s(line + side * (field.goal_depth_m + gw)), 0, s(gz)), ball.goal_restitution);
+        for (const double y : {-1.0, 1.0}) {
+            b.add_box(btVector3(s(half_depth), s(gw), s(gz)),
+                      btVector3(s(line + side * half_depth), s(y * (0.5 * field.goal_width_m + gw)), s(gz)),
+                      ball.goal_restitution);
+        }
+    }
+
+    // Robots: in the plane (no tipping, no falling), off the floor by 2 mm.
+    auto hull = robot_hull(body);
+    btVector3 inertia(0, 0, s(body.yaw_inertia_kgm2));
+    for (std::size_t i = 0; i < robots; ++i) {
+        auto& ms = b.motion_states.emplace_back(std::make_unique<btDefaultMotionState>(
+            btTransform(btQuaternion::getIdentity(),
+                        btVector3(s(-10.0 - static_cast<double>(i)), 0, s(0.5 * body.height_m + 0.002)))));
+        btRigidBody::btRigidBodyConstructionInfo info(s(body.mass_kg), ms.get(), hull.get(), inertia);
+        info.m_restitution = s(ball.robot_restitution);
+        info.m_friction = s(0.3);
+        auto r = std::make_unique<btRigidBody>(info);
+        r->setLinearFactor(btVector3(1, 1, 0));
+        r->setAngularFactor(btVector3(0, 0, 1));
+        r->setActivationState(DISABLE_DEACTIVATION);
+        b.world.addRigidBody(r.get());
+        r->setGravity(btVector3(0, 0, 0));
+        b.robots.push_back(std::move(r));
+    }
+    b.shapes.push_back(std::move(hull));
+    b.holds.assign(robots, std::nullopt);
+
+    auto sphere = std::make_unique<btSphereShape>(s(ball.radius_m));
+    btVector3 ball_inertia(0, 0, 0);
+    auto& bms = b.motion_states.emplace_back(std::make_unique<btDefaultMotionState>(
+        btTransform(btQuaternion::getIdentity(), btVector3(0, 0, s(ball.radius_m)))));
+    btRigidBody::btRigidBodyConstructionInfo binfo(s(ball.mass_kg), bms.get(), sphere.get(), ball_inertia);
+    binfo.m_restitution = 1.0;  // the other body's restitution decides (Bullet multiplies them)
+    binfo.m_friction = 0.0;
+    b.ball = std::make_unique<btRigidBody>(binfo);
+    b.ball->setAngularFactor(btVector3(0, 0, 0));
+    b.ball->setActivationState(DISABLE_DEACTIVATION);
+    b.ball->setCcdMotionThreshold(s(0.5 * ball.radius_m));
+    b.ball->setCcdSweptSphereRadius(s(0.8 * ball.radius_m));
+    b.world.addRigidBody(b.ball.get());
+    b.shapes.push_back(std::move(sphere));
+}
+
+Physics::~Physics() {
+    auto& b = *bullet_;
+    b.world.removeRigidBody(b.ball.get());
+    for (auto& r : b.robots) b.world.removeRigidBody(r.get());
+    for (auto& r : b.statics) b.world.removeRigidBody(r.get());
+}
+
+std::size_t Physics::robot_count() const { return bullet_->robots.size(); }
+
+void Physics::place_robot(std::size_t i, const Eigen::Vector2d& pos_m, double theta_rad) {
+    btRigidBody& r = *bullet_->robots.at(i);
+    btTransform tf(btQuaternion(btVector3(0, 0, 1), s(theta_rad)),
+                   btVector3(s(pos_m.x()), s(pos_m.y()), s(0.5 * body_.height_m + 0.002)));
+    r.setWorldTransform(tf);
+    r.getMotionState()->setWorldTransform(tf);
+    r.setLinearVelocity(btVector3(0, 0, 0));
+    r.setAngularVelocity(btVector3(0, 0, 0));
+    r.clearForces();
+}
+
+void Physics::place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& vel_mps) {
+    btRigidBody& ball = *bullet_->ball;
+    const double z = std::max(pos_m.z(), ball_params_.radius_m);
+    btTransform tf(btQuaternion::getIdentity(), btVector3(s(pos_m.x()), s(pos_m.y()), s(z)));
+    ball.setWorldTransform(tf);
+    ball.getMotionState()->setWorldTransform(tf);
+    ball.clearForces();
+    kick_ball(vel_mps);
+}
+
+void Physics::kick_ball(const Eigen::Vector3d& vel_mps) {
+    bullet_->ball->setLinearVelocity(btVector3(s(vel_mps.x()), s(vel_mps.y()), s(vel_mps.z())));
+    switch_speed_mps_ = ball_params_.k_switch * vel_mps.head<2>().norm();
+    first_hop_ = true;
+    last_vz_ = vel_mps.z();
+}
+
+void Physics::push_robot(std::size_t i, const Eigen::Vector2d& force_N, double torque_Nm) {
+    btRigidBody& r = *bullet_->robots.at(i);
+    r.applyCentralForce(btVector3(s(force_N.x()), s(force_N.y()), 0));
+    r.applyTorque(btVector3(0, 0, s(torque_Nm)));
+}
+
+void Physics::hold_ball(std::size_t i, const Eigen::Vector2d& mouth_m) {
+    bullet_->holds.at(i) = btVector3(s(mouth_m.x()), s(mouth_m.y()), s(ball_params_.radius_m));
+}
+
+void Physics::step(double h_s) {
+    auto& b = *bullet_;
+    btRigidBody& ball = *b.ball;
+    // The roller pulls the ball to the mouth, no harder than its grip; the robot's front
+    // pushes it (a contact). Damped critically so the ball sits still in the mouth.
+    for (std::size_t i = 0; i < b.holds.size(); ++i) {
+        if (!b.holds[i]) continue;
+        const btRigidBody& r = *b.robots[i];
+        const btVector3 to = *b.holds[i] - ball.getWorldTransform().getOrigin();
+        const btVector3 rel =
+            r.getVelocityInLocalPoint(*b.holds[i] - r.getWorldTransform().getOrigin()) - ball.getLinearVelocity();
+        const double k = ball_params_.hold_stiffness_Npm;
+        const double c = 2.0 * std::sqrt(k * ball_params_.mass_kg);
+        btVector3 f = s(k) * btVector3(to.x(), to.y(), 0) + s(c) * btVector3(rel.x(), rel.y(), 0);
+        const double n = f.length();
+        if (n > ball_params_.hold_max_force_N) f *= s(ball_params_.hold_max_force_N / n);
+        ball.applyCentralForce(f);
+        b.holds[i].reset();
+    }
+    b.world.stepSimulation(s(h_s), 1, s(h_s));
+    apply_ball_floor(h_s);
+}
+
+void Physics::apply_ball_floor(double h_s) {
+    btRigidBody& ball = *bullet_->ball;
+    btVector3 v = ball.getLinearVelocity();
+    const double z = ball.getWorldTransform().getOrigin().z();
+    const bool near_floor = z < ball_params_.radius_m + 0.002;
+    // A hop: falling before, rising now, at the floor.
+    if (near_floor && last_vz_ < -0.3 && v.z() > 0.0) {
+        const double keep = first_hop_ ? ball_params_.hop_damping_first : ball_params_.hop_damping_other;
+        v.setX(s(v.x() * keep));
+        v.setY(s(v.y() * keep));
+        first_hop_ = false;
+        ++hops_;
+        switch_speed_mps_ = ball_params_.k_switch * std::hypot(v.x(), v.y());
+    }
+    if (near_floor && std::abs(v.z()) < 0.3) {
+        const double speed = std::hypot(v.x(), v.y());
+        if (speed > 0.0) {
+            const double a = speed > switch_speed_mps_ ? ball_params_.slide_decel_mps2 : ball_params_.roll_decel_mps2;
+            const double after = std::max(0.0, speed - a * h_s);
+            v.setX(s(v.x() * after / speed));
+            v.setY(s(v.y() * after / speed));
+        }
+    }
+    ball.setLinearVelocity(v);
+    last_vz_ = v.z();
+}
+
+PlanarState Physics::robot(std::size_t i) const {
+    const btRigidBody& r = *bullet_->robots.at(i);
+    const btTransform& tf = r.getWorldTransform();
+    btScalar yaw = 0, pitch = 0, roll = 0;
+    tf.getBasis().getEulerZYX(yaw, pitch, roll);
+    PlanarState out;
+    out.pos_m = {tf.getOrigin().x(), tf.getOrigin().y()};
+    out.theta_rad = yaw;
+    out.vel_mps = {r.getLinearVelocity().x(), r.getLinearVelocity().y()};
+    out.omega_radps = r.getAngularVelocity().z();
+    return out;
+}
+
+BallState Physics::ball() const {
+    const btRigidBody& ball = *bullet_->ball;
+    BallState out;
+    const btVector3& p = ball.getWorldTransform().getOrigin();
+    const btVector3& v = ball.getLinearVelocity();
+    out.pos_m = {p.x(), p.y(), p.z()};
+    out.vel_mps = {v.x(), v.y(), v.z()};
+    return out;
+}
+
+}  // namespace rd::sim
