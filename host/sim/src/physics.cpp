@@ -12,7 +12,14 @@ namespace rd::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kHullPointsPerRing = 32;
+constexpr int kHullPointsPerRing = 20;
+
+// Who may touch whom: the floor carries only the ball (robots glide 2 mm above it on
+// their wheels' forces), so Bullet never tests robots against the floor.
+constexpr int kFloor = 1;
+constexpr int kStatic = 2;
+constexpr int kRobot = 4;
+constexpr int kBall = 8;
 
 // The robot's hull: a 178 mm circle cut by the flat front, at the floor and the top.
 std::unique_ptr<btConvexHullShape> robot_hull(const RobotBody& b) {
@@ -26,6 +33,7 @@ std::unique_ptr<btConvexHullShape> robot_hull(const RobotBody& b) {
                            false);
         }
     }
+    hull->setMargin(0.002f);  // Bullet adds its margin around a hull: 4 cm by default
     hull->recalcLocalAabb();
     return hull;
 }
@@ -37,7 +45,7 @@ btScalar s(double v) { return static_cast<btScalar>(v); }
 struct Physics::Bullet {
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher{&config};
-    btDbvtBroadphase broadphase;
+    btAxisSweep3 broadphase{btVector3(-20, -20, -5), btVector3(20, 20, 10), 64};  // few bodies in a known box
     btSequentialImpulseConstraintSolver solver;
     btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
     std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -48,13 +56,13 @@ struct Physics::Bullet {
     std::vector<std::optional<btVector3>> holds;  // per robot, this step
 
     btRigidBody& add_static(std::unique_ptr<btCollisionShape> shape, const btVector3& at, double restitution,
-                            double friction) {
+                            double friction, int group = kStatic, int mask = kRobot | kBall) {
         btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
         info.m_startWorldTransform.setOrigin(at);
         info.m_restitution = s(restitution);
         info.m_friction = s(friction);
         auto body = std::make_unique<btRigidBody>(info);
-        world.addRigidBody(body.get());
+        world.addRigidBody(body.get(), group, mask);
         shapes.push_back(std::move(shape));
         statics.push_back(std::move(body));
         return *statics.back();
@@ -70,7 +78,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     b.world.setGravity(btVector3(0, 0, s(-9.81)));
     // The floor: the ball's friction with it is modelled by hand (apply_ball_floor).
     b.add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btVector3(0, 0, 0),
-                 ball.floor_restitution, 0.0);
+                 ball.floor_restitution, 0.0, kFloor, kBall);
 
     const double hx = 0.5 * field.length_m + field.boundary_width_m;
     const double hy = 0.5 * field.width_m + field.boundary_width_m;
@@ -110,7 +118,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
         r->setLinearFactor(btVector3(1, 1, 0));
         r->setAngularFactor(btVector3(0, 0, 1));
         r->setActivationState(DISABLE_DEACTIVATION);
-        b.world.addRigidBody(r.get());
+        b.world.addRigidBody(r.get(), kRobot, kStatic | kRobot | kBall);
         r->setGravity(btVector3(0, 0, 0));
         b.robots.push_back(std::move(r));
     }
@@ -129,7 +137,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     b.ball->setActivationState(DISABLE_DEACTIVATION);
     b.ball->setCcdMotionThreshold(s(0.5 * ball.radius_m));
     b.ball->setCcdSweptSphereRadius(s(0.8 * ball.radius_m));
-    b.world.addRigidBody(b.ball.get());
+    b.world.addRigidBody(b.ball.get(), kBall, kFloor | kStatic | kRobot);
     b.shapes.push_back(std::move(sphere));
 }
 

@@ -40,7 +40,10 @@ struct RobotBody {
     double yaw_inertia_kgm2 = 0.0099;
     double radius_m = 0.089;
     double height_m = 0.145;
-    double front_m = 0.073;  // centre to the flat front
+    // Centre to the flat front of the hull: the kick bar's plane, where a held ball rests
+    // (boards/sim's ball_in_mouth: 18 % of the ball inside the 73 mm front, in the mouth's
+    // recess, which a convex hull cannot have: so the hull's front is the recess' back).
+    double front_m = 0.0633;
 };
 
 struct PlanarState {
