@@ -33,6 +33,7 @@ nlohmann::ordered_json team_json(const sim::TeamStats& s) {
     j["stop_distance_violations"] = s.legality.stop_distance;
     j["stop_speed_violations"] = s.legality.stop_speed;
     j["defense_area_violations"] = s.legality.defense_area;
+    j["foul_types"] = s.foul_types;
     return j;
 }
 
@@ -129,6 +130,12 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         mc.cuts.push_back(*c);
     }
 
+    // Our robots answer to [radio] team_id (so rd replay of the recording takes their
+    // telemetry), the opponent's to the next id.
+    mc.world.radio_team_id[static_cast<std::size_t>(ours)] = host.radio.team_id;
+    mc.world.radio_team_id[static_cast<std::size_t>(theirs)] =
+        static_cast<std::uint8_t>(host.radio.team_id == 255 ? 254 : host.radio.team_id + 1);
+
     std::optional<loop::DirectRecorder> recorder;
     if (!o.record.empty()) {
         auto w = log::LogWriter::create(o.record);
@@ -196,9 +203,9 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         l.samples, l.mean.capture_to_host_ms, l.mean.host_to_robot_ms, l.mean.to_wheels_ms, l.to_wheels_p95_ms,
         l.host_wall_us_per_frame);
     for (const auto& c : r.cuts) {
-        fmt::print("link cut: robot {} at {:.2f} s ({:.2f} m/s): failsafe after {}, stopped after {}\n", c.cut.robot_id,
-                   c.cut.at_s, c.speed_at_cut_mps,
-                   c.failsafe_after_s ? fmt::format("{:.3f} s", *c.failsafe_after_s) : "never",
+        fmt::print("link cut: robot {} at {:.2f} s ({:.2f} m/s): failsafe after {} ({:.2f} m/s), stopped after {}\n",
+                   c.cut.robot_id, c.cut.at_s, c.speed_at_cut_mps,
+                   c.failsafe_after_s ? fmt::format("{:.3f} s", *c.failsafe_after_s) : "never", c.speed_at_failsafe_mps,
                    c.stopped_after_s ? fmt::format("{:.3f} s", *c.stopped_after_s) : "never");
     }
     if (!o.json.empty()) {
@@ -224,7 +231,11 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
             cj["robot"] = c.cut.robot_id;
             cj["at_s"] = c.cut.at_s;
             cj["speed_at_cut_mps"] = std::round(c.speed_at_cut_mps * 1e3) / 1e3;
+            cj["speed_at_failsafe_mps"] = std::round(c.speed_at_failsafe_mps * 1e3) / 1e3;
+            cj["setpoint_at_failsafe_mps"] = std::round(c.setpoint_at_failsafe_mps * 1e3) / 1e3;
             cj["failsafe_after_s"] = c.failsafe_after_s ? nlohmann::ordered_json(*c.failsafe_after_s) : nullptr;
+            cj["setpoint_zero_after_s"] =
+                c.setpoint_zero_after_s ? nlohmann::ordered_json(*c.setpoint_zero_after_s) : nullptr;
             cj["stopped_after_s"] = c.stopped_after_s ? nlohmann::ordered_json(*c.stopped_after_s) : nullptr;
             cuts.push_back(cj);
         }

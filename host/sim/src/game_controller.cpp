@@ -88,6 +88,7 @@ void GameController::free_kick_after_stop(std::int64_t now_ns, TeamColor team, c
 void GameController::foul(TeamColor by, GameEventType type, std::uint8_t robot, const Eigen::Vector2d& where) {
     TeamCounters& c = counters_[static_cast<std::size_t>(by)];
     ++c.fouls;
+    ++c.foul_types[std::string(referee::name(type))];
     referee::TeamInfo& info = by == TeamColor::Yellow ? msg_.yellow : msg_.blue;
     info.foul_counter = info.foul_counter.value_or(0) + 1;
     referee::GameEvent e;
@@ -236,6 +237,7 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
     if (place_later_ && now_ns >= place_later_->first) {
         placement_ = place_later_->second;
         place_later_.reset();
+        stoppage_ns_ = now_ns;  // the robots' time to react starts again
     }
     const bool in_half = msg_.stage == Stage::NormalFirstHalf || msg_.stage == Stage::NormalSecondHalf;
     if (in_half && now_ns >= stage_end_ns_) {

@@ -76,10 +76,13 @@ Result<std::unique_ptr<Match>, MatchError> Match::create(const MatchConfig& conf
     for (const LinkCut& c : config.cuts) {
         if (c.robot_id >= config.world.field.robots_per_team)
             return fail(MatchError::Setup, "a link cut names no robot on the field");
-        m->cuts_.push_back({c, 0.0, std::nullopt, std::nullopt});
+        CutResult r;
+        r.cut = c;
+        m->cuts_.push_back(r);
     }
     m->link_state_.assign(2 * config.world.field.robots_per_team, 0);
     m->place_start();
+    m->world_->physics().place_ball({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
     m->world_->power_on();
     return m;
 }
@@ -101,7 +104,6 @@ void Match::place_start() {
             world_->place_robot(team, id, p, own > 0 ? 3.14159265358979 : 0.0);
         }
     }
-    world_->physics().place_ball({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
 }
 
 const std::vector<TruthRobot>& Match::truth() {
@@ -180,7 +182,10 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
             const Eigen::Vector2d from = world_->robot_state(k.team, k.robot_id).pos_m;
             stats_->on_kick(k, from, gc_->attack_sign(k.team));
         }
+        const bool sides = gc_->blue_on_positive_half();
         gc_->update(now, ball, robots, kicks);
+        // Half time: the teams change ends, carried over as people do at half time.
+        if (gc_->blue_on_positive_half() != sides) place_start();
         for (const Touch& t : gc_->take_touches()) stats_->on_touch(t);
         stats_->on_ms(*gc_, ball, robots);
         if (const auto p = gc_->take_ball_placement()) world_->physics().place_ball({p->x(), p->y(), 0.0}, {0, 0, 0});
@@ -198,8 +203,15 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
             }
             if (cut_done[i] == 0) continue;
             const auto& fw = world_->robot(c.cut.team, c.cut.robot_id).firmware();
-            if (!c.failsafe_after_s && fw.link().status().state == fw::LinkState::Lost)
+            if (!c.failsafe_after_s && fw.link().status().state == fw::LinkState::Lost) {
                 c.failsafe_after_s = t_s - c.cut.at_s;
+                c.speed_at_failsafe_mps = world_->robot_state(c.cut.team, c.cut.robot_id).vel_mps.norm();
+                const auto& set = fw.motion().status().setpoint;
+                c.setpoint_at_failsafe_mps = std::hypot(set.vx_mps, set.vy_mps);
+            }
+            const auto& sp = fw.motion().status().setpoint;
+            if (c.failsafe_after_s && !c.setpoint_zero_after_s && sp.vx_mps == 0.0f && sp.vy_mps == 0.0f)
+                c.setpoint_zero_after_s = t_s - c.cut.at_s;
             if (c.failsafe_after_s && !c.stopped_after_s &&
                 world_->robot_state(c.cut.team, c.cut.robot_id).vel_mps.norm() < kStoppedSpeed_mps)
                 c.stopped_after_s = t_s - c.cut.at_s;

@@ -221,6 +221,9 @@ void Physics::apply_ball_floor(double h_s) {
         const double keep = first_hop_ ? ball_params_.hop_damping_first : ball_params_.hop_damping_other;
         v.setX(s(v.x() * keep));
         v.setY(s(v.y() * keep));
+        // Bullet's contact adds its penetration recovery to the bounce: the floor's
+        // restitution is applied here, exactly.
+        v.setZ(s(ball_params_.floor_restitution * -last_vz_));
         first_hop_ = false;
         ++hops_;
         switch_speed_mps_ = ball_params_.k_switch * std::hypot(v.x(), v.y());

@@ -23,7 +23,9 @@
 // crashes, pushing, timeouts, robot substitution.
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -37,7 +39,7 @@ namespace rd::sim {
 struct GameConfig {
     double half_s = 150.0;
     double half_time_s = 5.0;
-    double stop_s = 2.0;     // STOP before a placed ball's free kick
+    double stop_s = 3.0;     // STOP before a placed ball's free kick (placed half way)
     double prepare_s = 3.0;  // PREPARE_KICKOFF before NORMAL_START
     double kick_timeout_s = 10.0;
     double grace_s = 2.0;  // to react to a stoppage before fouls count
@@ -66,6 +68,7 @@ struct Legality {  // robot-frames (100 Hz checks) that broke a rule, per team
 
 struct TeamCounters {
     std::uint32_t fouls = 0;
+    std::map<std::string, std::uint32_t> foul_types;  // by the game event's name
     Legality legality;
 };
 
@@ -120,7 +123,7 @@ class GameController {
     TeamColor kicker_ = TeamColor::Blue;
     Eigen::Vector2d kick_spot_m{0.0, 0.0};
     std::int64_t kick_allowed_ns_ = 0;
-    std::int64_t stoppage_ns_ = 0;  // when play last stopped
+    std::int64_t stoppage_ns_ = 0;  // when play last stopped, or the ball was last placed
     Pending pending_ = Pending::Stop;
     std::int64_t pending_at_ns_ = 0;
     TeamColor pending_team_ = TeamColor::Blue;

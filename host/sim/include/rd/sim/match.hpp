@@ -34,7 +34,10 @@ struct CutResult {
     LinkCut cut;
     double speed_at_cut_mps = 0.0;
     std::optional<double> failsafe_after_s;  // the firmware's link state went Lost
-    std::optional<double> stopped_after_s;   // the body below 0.05 m/s (after the failsafe)
+    double speed_at_failsafe_mps = 0.0;
+    double setpoint_at_failsafe_mps = 0.0;        // the firmware's, which its brake ramps down
+    std::optional<double> setpoint_zero_after_s;  // the firmware's velocity setpoint reached zero
+    std::optional<double> stopped_after_s;        // the body below 0.05 m/s (after the failsafe)
 };
 
 struct MatchConfig {

@@ -1,0 +1,175 @@
+// The simulator's game controller: the match's schedule, goals and the kickoff after,
+// the ball out and the free kick, defense-area and STOP fouls, the referee message.
+#include "rd/sim/game_controller.hpp"
+
+// Last: CppUTest redefines new for leak detection.
+#include <CppUTest/TestHarness.h>
+
+using namespace rd::sim;
+using rd::referee::Command;
+using rd::referee::Stage;
+
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+
+struct Field {
+    GameController gc;
+    BallState ball;
+    std::vector<TruthRobot> robots;
+    std::int64_t now = 0;
+
+    explicit Field(const GameConfig& c = {}) : gc(division_b(), c, 100.0) {
+        for (const auto team : {TeamColor::Yellow, TeamColor::Blue})
+            for (std::uint8_t id = 0; id < 6; ++id) {
+                TruthRobot r;
+                r.team = team;
+                r.id = id;
+                // Far from the ball and the defense areas.
+                r.state.pos_m = {(team == TeamColor::Blue ? -1.0 : 1.0) * (1.0 + 0.3 * id), 2.5};
+                robots.push_back(r);
+            }
+        ball.pos_m = {0.0, 0.0, 0.0215};
+    }
+    void advance(double s, const std::vector<KickRecord>& kicks = {}) {
+        const auto end = now + static_cast<std::int64_t>(s * 1e9);
+        bool first = true;
+        while (now < end) {
+            now += kMs;
+            gc.update(now, ball, robots, first ? kicks : std::vector<KickRecord>{});
+            first = false;
+            if (const auto p = gc.take_ball_placement()) ball.pos_m = {p->x(), p->y(), 0.0215};
+        }
+    }
+    // Past the kickoff: NORMAL_START and the ball moved.
+    void into_play() {
+        advance(5.0);
+        CHECK(gc.state().command == Command::NormalStart);
+        ball.pos_m.x() += 0.1;
+        advance(0.01);
+        CHECK_TRUE(gc.running());
+    }
+};
+
+}  // namespace
+
+TEST_GROUP(GameController){};
+
+TEST(GameController, TheMatchStartsWithStopThenTheKickoffForBlue) {
+    Field f;
+    CHECK(f.gc.state().command == Command::Halt);
+    f.advance(0.6);
+    CHECK(f.gc.state().command == Command::Stop);
+    f.advance(1.0);
+    CHECK(f.gc.state().command == Command::PrepareKickoffBlue);
+    CHECK(f.gc.state().stage == Stage::NormalFirstHalfPre);
+    f.advance(3.0);
+    CHECK(f.gc.state().command == Command::NormalStart);
+    CHECK(f.gc.state().stage == Stage::NormalFirstHalf);
+    CHECK_FALSE(f.gc.running());  // until the ball moves
+    // The message decodes with the command and both keepers.
+    auto m = rd::referee::decode_referee(f.gc.message(f.now));
+    CHECK_TRUE(m.ok());
+    CHECK(m.value().command == Command::NormalStart);
+    CHECK_EQUAL(0, m.value().blue.goalkeeper_id);
+    CHECK_FALSE(*m.value().blue_team_on_positive_half);
+}
+
+TEST(GameController, AGoalCountsAndTheTeamThatConcededKicksOff) {
+    Field f;
+    f.into_play();
+    // Blue defends -x in the first half: a ball in the -x goal is yellow's.
+    f.ball.pos_m = {-4.6, 0.1, 0.0215};
+    f.advance(0.01);
+    CHECK_EQUAL(1u, f.gc.score(TeamColor::Yellow));
+    CHECK(f.gc.state().command == Command::Stop);
+    CHECK(f.gc.state().game_events.back().type == rd::referee::GameEventType::Goal);
+    f.advance(3.1);
+    CHECK(f.gc.state().command == Command::PrepareKickoffBlue);
+    DOUBLES_EQUAL(0.0, f.ball.pos_m.x(), 1e-9);
+}
+
+TEST(GameController, ABallOverTheCrossbarHeightIsNoGoalButAGoalLineOut) {
+    Field f;
+    f.into_play();
+    f.ball.pos_m = {4.6, 0.1, 0.3};
+    f.advance(0.01);
+    CHECK_EQUAL(0u, f.gc.score(TeamColor::Blue));
+    CHECK(f.gc.state().game_events.back().type == rd::referee::GameEventType::BallLeftFieldGoalLine);
+}
+
+TEST(GameController, BallOutOverATouchLineGivesTheOtherTeamAFreeKickInside) {
+    Field f;
+    f.into_play();
+    // Yellow robot 2 touches it, then it leaves over the +y touch line at x = 1.
+    f.robots[2].state.pos_m = {1.0, 2.8};
+    f.ball.pos_m = {1.0, 2.9, 0.0215};
+    f.advance(0.01);
+    CHECK(f.gc.last_touch()->team == TeamColor::Yellow);
+    f.robots[2].state.pos_m = {1.0, 2.5};
+    f.ball.pos_m = {1.0, 3.05, 0.0215};
+    f.advance(0.01);
+    CHECK(f.gc.state().command == Command::Stop);
+    f.advance(3.1);
+    CHECK(f.gc.state().command == Command::DirectFreeBlue);
+    DOUBLES_EQUAL(1.0, f.gc.state().designated_position_m->x(), 1e-9);
+    DOUBLES_EQUAL(2.8, f.gc.state().designated_position_m->y(), 1e-9);
+    DOUBLES_EQUAL(2.8, f.ball.pos_m.y(), 1e-9);  // placed
+    // Not taken in 10 s: FORCE_START.
+    f.advance(10.1);
+    CHECK(f.gc.state().command == Command::ForceStart);
+}
+
+TEST(GameController, ADefenderTouchingTheBallInItsDefenseAreaFouls) {
+    Field f;
+    f.into_play();
+    // Blue robot 2 (not the keeper) in blue's area at -x.
+    f.robots[6 + 2].state.pos_m = {-4.0, 0.0};
+    f.ball.pos_m = {-3.9, 0.0, 0.0215};
+    f.advance(0.01);
+    CHECK_EQUAL(1u, f.gc.counters(TeamColor::Blue).fouls);
+    CHECK(f.gc.state().command == Command::Stop);
+    f.advance(3.1);
+    CHECK(f.gc.state().command == Command::DirectFreeYellow);
+    // The keeper may.
+    Field k;
+    k.into_play();
+    k.robots[6].state.pos_m = {-4.0, 0.0};
+    k.ball.pos_m = {-3.9, 0.0, 0.0215};
+    k.advance(0.01);
+    CHECK_EQUAL(0u, k.gc.counters(TeamColor::Blue).fouls);
+}
+
+TEST(GameController, TooFastInStopIsAFoulOncePerRobotAfterTheGrace) {
+    Field f;
+    f.advance(0.6);  // STOP
+    f.robots[1].state.vel_mps = {2.0, 0.0};
+    f.advance(0.5);  // within the grace
+    CHECK_EQUAL(0u, f.gc.counters(TeamColor::Yellow).fouls);
+    f.robots[1].state.vel_mps = {0.0, 0.0};
+    // Next STOP: a half's kickoff is prepared, play, the ball out, then STOP.
+    f.into_play();
+    f.ball.pos_m = {1.0, 3.1, 0.0215};
+    f.advance(0.01);
+    f.robots[1].state.vel_mps = {2.0, 0.0};
+    f.advance(2.5);
+    CHECK_EQUAL(1u, f.gc.counters(TeamColor::Yellow).fouls);
+    CHECK(f.gc.counters(TeamColor::Yellow).legality.stop_speed > 0);
+}
+
+TEST(GameController, HalfTimeSwapsTheSidesAndTheMatchEnds) {
+    GameConfig c;
+    c.half_s = 3.0;
+    c.half_time_s = 1.0;
+    Field f(c);
+    f.advance(5.0 + 3.0);
+    CHECK(f.gc.state().stage == Stage::NormalHalfTime);
+    f.advance(1.1);
+    CHECK(f.gc.state().stage == Stage::NormalSecondHalfPre);
+    CHECK_TRUE(f.gc.blue_on_positive_half());
+    f.advance(1.0);
+    CHECK(f.gc.state().command == Command::PrepareKickoffYellow);
+    f.advance(3.0 + 3.0);
+    CHECK_TRUE(f.gc.finished());
+    CHECK(f.gc.state().command == Command::Halt);
+}
