@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
                         "With --soccer: engine (the soccer module, default) or chase (a scripted stand-in, not soccer)")
             ->check(CLI::IsMember({"engine", "chase"}));
         cmd->add_option("--playbook", soccer.playbook, "The play book's folder (overrides [soccer] playbook)");
+        cmd->add_option("--play", soccer.play,
+                        "With --soccer: lock this play by name instead of choosing by requirement (overrides "
+                        "[soccer] play)");
     };
 
     rd::app::ReplayOptions replay;
@@ -77,6 +80,9 @@ int main(int argc, char** argv) {
                          "(gzip if it ends in .gz; indexed on exit)");
     perceive->add_option("--duration", live.duration_s, "Stop after this many seconds (0: Ctrl-C)")
         ->check(CLI::NonNegativeNumber);
+    perceive->add_option("--radio", live.radio,
+                         "Send the command batches to the robots and take their telemetry: tty:PATH[?baud=N], "
+                         "usb:VID:PID[:SERIAL], udp:HOST:PORT, sim:ID[,ID...] (as rd bench; default: in process)");
     add_team(perceive, live.team);
     add_soccer(perceive, live.soccer);
 
@@ -94,9 +100,8 @@ int main(int argc, char** argv) {
     const auto host = host_config(config_file);
     if (!host) return 1;
     // The radio team id: the configuration's unless --team says otherwise.
+    rd::app::default_radio_team(radio, host->radio.team_id);
     if (robot_cmd->get_option("--team")->count() == 0) robot.desk.team = host->radio.team_id;
-    if (radio.bench->get_option("--team")->count() == 0) radio.bench_options.team = host->radio.team_id;
-    if (radio.flash->get_option("--team")->count() == 0) radio.flash_options.team = host->radio.team_id;
     if (const int code = rd::app::run_radio_commands(radio); code >= 0) return code;
     if (*replay_cmd) return rd::app::run_replay(replay, *host);
     if (*perceive) return rd::app::run_perceive(live, *host);

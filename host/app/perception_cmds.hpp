@@ -1,7 +1,7 @@
 #pragma once
 // `rd replay` and `rd perceive`: the host loop from a log file, or live from SSL-Vision
 // and the game controller (optionally recording an SSL log, our commands and telemetry
-// included), with the controller when --soccer is given.
+// included), with the controller when --soccer is given, over the radio with --radio.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -20,6 +20,7 @@ struct SoccerOptions {
     bool enabled = false;                 // --soccer: run the controller, send commands
     std::string controller = "engine";    // see controllers.hpp
     std::optional<std::string> playbook;  // overrides [soccer] playbook
+    std::optional<std::string> play;      // overrides [soccer] play
 };
 
 struct ReplayOptions {
@@ -43,6 +44,7 @@ struct PerceiveOptions {
     std::optional<std::string> interface_ip;
     std::string record;       // SSL log to write (gzip if it ends in .gz); empty: none
     double duration_s = 0.0;  // 0: until interrupted
+    std::string radio;        // --radio URI: batches to the robots, their telemetry back; empty: in process
     TeamOptions team;
     SoccerOptions soccer;
 };

@@ -2,6 +2,7 @@
 // `rd bench`, `rd flash` and `rd image`: one robot on the bench, images onto robots,
 // and making images (see rd::bench, rd::flash).
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,8 @@ struct RadioCommands {
 };
 
 void add_radio_commands(CLI::App& app, RadioCommands& commands);
+// The team id of bench and flash when --team was not given (the configuration's).
+void default_radio_team(RadioCommands& commands, std::uint8_t team_id);
 // Runs whichever was chosen; -1 if none.
 int run_radio_commands(RadioCommands& commands);
 

@@ -12,3 +12,8 @@ rd_add_test(rd-flash-e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flash_e2e.sh $<TARG
 set_tests_properties(${RD_TEST_PREFIX}rd-flash-e2e PROPERTIES TIMEOUT 300)
 # rd bench and rd flash without a modem, with a silent tty, with a robot restarting mid-flash.
 rd_add_test(rd-radio-errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/radio_errors_e2e.sh $<TARGET_FILE:rd>)
+# The live host loop over the radio: rd perceive --soccer --radio on rd robot's pty, six
+# robots, a recorded match over UDP; the recording replays (about 10 s).
+rd_add_test(rd-perceive-radio
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/perceive_radio_e2e.sh $<TARGET_FILE:rd> $<TARGET_FILE:make_match_log>
+            $<TARGET_FILE:play_log_udp> ${PROJECT_SOURCE_DIR}/host/playbook)
