@@ -63,6 +63,7 @@ void GameController::command(Command c, std::int64_t now_ns) {
         msg_.game_events.clear();
     if (c == Command::Stop || c == Command::Halt) {
         stoppage_ns_ = now_ns;
+        placed_ns_ = now_ns;
         std::fill(fouled_.begin(), fouled_.end(), 0);
     }
     changed_ = true;
@@ -207,8 +208,9 @@ void GameController::check_stopped(std::int64_t now_ns, const BallState& ball, c
         const TruthRobot& r = robots[i];
         TeamCounters& c = counters_[static_cast<std::size_t>(r.team)];
         const double distance = (r.state.pos_m - b).norm() - kRobotRadius_m;
+        const bool placed_long_ago = now_ns - placed_ns_ >= ns(config_.grace_s);
         if (stop) {
-            if (distance < config_.stop_distance_m) ++c.legality.stop_distance;
+            if (placed_long_ago && distance < config_.stop_distance_m) ++c.legality.stop_distance;
             if (r.state.vel_mps.norm() > config_.stop_speed_mps) {
                 ++c.legality.stop_speed;
                 if (fouled_[i] == 0) {
@@ -224,8 +226,8 @@ void GameController::check_stopped(std::int64_t now_ns, const BallState& ball, c
                 foul(r.team, GameEventType::AttackerTooCloseToDefenseArea, r.id, r.state.pos_m);
             }
         }
-        if (kick_wait && r.team != kicker_ && distance < config_.stop_distance_m && fouled_[i] == 0 &&
-            now_ns - kick_allowed_ns_ > ns(config_.grace_s)) {
+        if (kick_wait && placed_long_ago && r.team != kicker_ && distance < config_.stop_distance_m &&
+            fouled_[i] == 0 && now_ns - kick_allowed_ns_ > ns(config_.grace_s)) {
             fouled_[i] = 1;
             foul(r.team, GameEventType::DefenderTooCloseToKickPoint, r.id, r.state.pos_m);
         }
@@ -237,7 +239,7 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
     if (place_later_ && now_ns >= place_later_->first) {
         placement_ = place_later_->second;
         place_later_.reset();
-        stoppage_ns_ = now_ns;  // the robots' time to react starts again
+        placed_ns_ = now_ns;  // the robots' time to keep their distance starts again
     }
     const bool in_half = msg_.stage == Stage::NormalFirstHalf || msg_.stage == Stage::NormalSecondHalf;
     if (in_half && now_ns >= stage_end_ns_) {

@@ -123,7 +123,8 @@ class GameController {
     TeamColor kicker_ = TeamColor::Blue;
     Eigen::Vector2d kick_spot_m{0.0, 0.0};
     std::int64_t kick_allowed_ns_ = 0;
-    std::int64_t stoppage_ns_ = 0;  // when play last stopped, or the ball was last placed
+    std::int64_t stoppage_ns_ = 0;  // when play last stopped
+    std::int64_t placed_ns_ = 0;    // ... or the ball was last placed (distances count from then)
     Pending pending_ = Pending::Stop;
     std::int64_t pending_at_ns_ = 0;
     TeamColor pending_team_ = TeamColor::Blue;
