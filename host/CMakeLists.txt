@@ -33,7 +33,8 @@ add_subdirectory(flash)
 add_subdirectory(sim)
 
 add_executable(rd app/main.cpp app/perception_cmds.cpp app/playbook_cmds.cpp app/radio_cmds.cpp app/robot_cmd.cpp
-                  app/controllers.cpp app/terminal.cpp app/sim_cmd.cpp)
+                  app/controllers.cpp app/terminal.cpp app/sim_cmd.cpp
+                  app/tournament_cmd.cpp)
 target_link_libraries(rd PRIVATE rd_radio_open rd_radio_loop rd_bench rd_flash rd_robot_desk rd_loop rd_sim rd_config rd_plan rd_soccer
                                  CLI11::CLI11 fmt::fmt)
 rd_target_defaults(rd)

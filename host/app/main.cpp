@@ -10,6 +10,7 @@
 #include "rd/config/load.hpp"
 #include "robot_cmd.hpp"
 #include "sim_cmd.hpp"
+#include "tournament_cmd.hpp"
 
 namespace {
 
@@ -95,6 +96,8 @@ int main(int argc, char** argv) {
     CLI::App* plan = rd::app::add_plan_command(app);
     rd::app::SimOptions sim;
     CLI::App* sim_cmd = rd::app::add_sim_command(app, sim);
+    rd::app::TournamentOptions tournament;
+    CLI::App* tournament_cmd = rd::app::add_tournament_command(app, tournament);
 
     CLI11_PARSE(app, argc, argv);
     const auto host = host_config(config_file);
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
     if (*robot_cmd) return rd::app::run_robot(robot);
     if (*plan) return rd::app::run_plan_stdio();
     if (*sim_cmd) return rd::app::run_sim(sim, *host);
+    if (*tournament_cmd) return rd::app::run_tournament(tournament);
     if (*config_cmd) fmt::print("{}", rd::config::format_host_config(*host));
     return 0;
 }

@@ -28,3 +28,7 @@ rd_target_defaults(motion_bench)
 add_executable(robot_sim_bench robot_sim_bench.cpp)
 target_link_libraries(robot_sim_bench PRIVATE rd_board_sim benchmark::benchmark)
 rd_target_defaults(robot_sim_bench)
+
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE rd_sim benchmark::benchmark)
+rd_target_defaults(sim_bench)

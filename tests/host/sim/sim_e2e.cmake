@@ -72,3 +72,13 @@ foreach(i 0 1)
         message(FATAL_ERROR "cut ${i}: setpoint zero after ${zero} s (limit ${limit_ms} ms), body stopped after ${stopped} s")
     endif()
 endforeach()
+
+# 5. rd tournament: two matches as separate processes, aggregated.
+execute_process(COMMAND ${RD} tournament --matches 2 --first-seed 7 --out ${WORK}/tournament -- --duration 15
+                        --playbook ${PLAYBOOK}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 240)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "2 matches: won [0-2], drawn [0-2], lost [0-2]; win rate")
+    message(FATAL_ERROR "rd tournament: exit ${rc}\n${out}\n${err}")
+endif()
+file(READ ${WORK}/tournament/summary.json summary)
+expect("${summary}" "matches" EQUAL 2)
