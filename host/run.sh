@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job. Until the simulated match exists it runs the most complete things
-# there are, one after the other:
+# The main job, one after the other:
+#   0. a match: rd sim, our play book against the scripted opponent, 120 simulated
+#      seconds headless (the built-in simulator, firmware-in-the-loop robots);
 #   1. the robots on the desk and the radio to them: six simulated robots (the real
 #      firmware on a physical model, behind simulated Futaba modems) on a pseudo-terminal
 #      (`rd robot`), one of them on the bench (`rd bench`: status, a kick), and a new
@@ -14,6 +15,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 cmake --preset native >/dev/null
 cmake --build --preset native -j "${RD_JOBS:-2}" --target rd make_match_log
 rd=./build/native/host/rd
+timeout 900 "$rd" sim --headless --duration 120 --seed 1 --opponent scripted
 work=$(mktemp -d)
 robot_pid=
 cleanup() {

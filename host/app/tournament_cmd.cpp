@@ -46,11 +46,8 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     pid_t pid = -1;
-    // /proc/self/exe is resolved in the child: the same rd binary.
-    char self[4096];
-    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-    if (n > 0) self[n] = '\0';
-    if (posix_spawn(&pid, n > 0 ? self : argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+    // /proc/self/exe, resolved by the child: this very rd, even if the file was replaced since.
+    if (posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ) != 0) pid = -1;
     posix_spawn_file_actions_destroy(&actions);
     return pid;
 }
@@ -76,6 +73,8 @@ CLI::App* add_tournament_command(CLI::App& app, TournamentOptions& o) {
     c->add_option("--jobs", o.jobs, "Matches at a time (one per core)")->check(CLI::Range(1, 256));
     c->add_option("--first-seed", o.first_seed, "Seed of the first match");
     c->add_option("--out", o.out, "Folder of the result files (match-SEED.json, .log, summary.json)");
+    c->add_flag("--aggregate-only", o.aggregate_only,
+                "Run nothing: aggregate the result files in --out (matches run by GNU parallel, a Slurm array, ...)");
     c->add_option("sim_args", o.sim_args,
                   "After --: options for every rd sim (e.g. --duration 120 --opponent scripted)");
     return c;
@@ -89,7 +88,7 @@ int run_tournament(const TournamentOptions& o) {
         return 1;
     }
     std::map<pid_t, std::uint64_t> running;
-    std::uint64_t next = o.first_seed;
+    std::uint64_t next = o.aggregate_only ? o.first_seed + static_cast<std::uint64_t>(o.matches) : o.first_seed;
     const std::uint64_t end = o.first_seed + static_cast<std::uint64_t>(o.matches);
     int failed = 0;
     while (next < end || !running.empty()) {
@@ -115,7 +114,10 @@ int run_tournament(const TournamentOptions& o) {
     std::vector<Outcome> outcomes;
     for (std::uint64_t seed = o.first_seed; seed < end; ++seed) {
         std::ifstream f(result_path(o, seed));
-        if (!f) continue;
+        if (!f) {
+            if (!o.aggregate_only) ++failed;
+            continue;
+        }
         try {
             const auto j = nlohmann::json::parse(f);
             const std::string ours = j.at("ours");

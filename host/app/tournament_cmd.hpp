@@ -14,6 +14,7 @@ struct TournamentOptions {
     int jobs = 2;
     std::uint64_t first_seed = 1;
     std::string out = "tournament";
+    bool aggregate_only = false;        // read the result files that are there (matches run elsewhere)
     std::vector<std::string> sim_args;  // after --, given to every rd sim
 };
 
