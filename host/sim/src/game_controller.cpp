@@ -69,10 +69,11 @@ void GameController::command(Command c, std::int64_t now_ns) {
     changed_ = true;
 }
 
-void GameController::stop_play(std::int64_t now_ns, const referee::GameEvent& event) {
+// The event by value: it may be the foul just recorded (a reference into the list).
+void GameController::stop_play(std::int64_t now_ns, referee::GameEvent event, bool record) {
     running_ = false;
     kick_pending_ = false;
-    if (msg_.game_events.size() < referee::kMaxGameEvents) msg_.game_events.push_back(event);
+    if (record && msg_.game_events.size() < referee::kMaxGameEvents) msg_.game_events.push_back(event);
     msg_.status_message = std::string(referee::name(event.type));
     command(Command::Stop, now_ns);
 }
@@ -130,13 +131,13 @@ void GameController::detect_touches(std::int64_t now_ns, const BallState& ball, 
         const double own = -attack_sign(r.team);
         if (r.id != config_.keeper_id && in_defense_area(r.state.pos_m, own, kRobotRadius_m)) {
             foul(r.team, GameEventType::DefenderInDefenseArea, r.id, r.state.pos_m);
-            stop_play(now_ns, msg_.game_events.back());
+            stop_play(now_ns, msg_.game_events.back(), false);
             free_kick_after_stop(now_ns, other(r.team), outside_defense_area(ball.pos_m.head<2>(), own));
             return;
         }
         if (in_defense_area(r.state.pos_m, attack_sign(r.team), kRobotRadius_m)) {
             foul(r.team, GameEventType::AttackerTouchedBallInDefenseArea, r.id, r.state.pos_m);
-            stop_play(now_ns, msg_.game_events.back());
+            stop_play(now_ns, msg_.game_events.back(), false);
             free_kick_after_stop(now_ns, other(r.team),
                                  outside_defense_area(ball.pos_m.head<2>(), attack_sign(r.team)));
             return;

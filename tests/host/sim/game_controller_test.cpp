@@ -129,6 +129,8 @@ TEST(GameController, ADefenderTouchingTheBallInItsDefenseAreaFouls) {
     f.advance(0.01);
     CHECK_EQUAL(1u, f.gc.counters(TeamColor::Blue).fouls);
     CHECK(f.gc.state().command == Command::Stop);
+    CHECK_EQUAL(1u, f.gc.state().game_events.size());  // the foul, once
+    CHECK(f.gc.state().game_events[0].type == rd::referee::GameEventType::DefenderInDefenseArea);
     f.advance(3.1);
     CHECK(f.gc.state().command == Command::DirectFreeYellow);
     // The keeper may.

@@ -101,7 +101,7 @@ class GameController {
     enum class Pending : std::uint8_t { None, Stop, Prepare, Start, FreeKick, SecondHalf };
 
     void command(referee::Command c, std::int64_t now_ns);
-    void stop_play(std::int64_t now_ns, const referee::GameEvent& event);
+    void stop_play(std::int64_t now_ns, referee::GameEvent event, bool record = true);
     void free_kick_after_stop(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m);
     void foul(TeamColor by, referee::GameEventType type, std::uint8_t robot, const Eigen::Vector2d& where);
     void detect_touches(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots,
