@@ -2,24 +2,22 @@
 // The robot: every module, wired together and stepped on the 1 kHz tick.
 // Modules never see each other; this is the only place that passes one module's
 // status to another (link -> motion/dribbler/kicker, ballsense -> kicker, all ->
-// telemetry), and the only place that applies the link failsafe.
+// telemetry), and the only place that applies the failsafe rule (link/failsafe.hpp).
 //
-// Bench and parameter requests from the host (see link.hpp) are acted on here:
+// Bench and parameter requests from the host (link/host_requests.hpp) are acted on here:
 //   - BenchKick fires one kick through the kicker's own rules (bench_kick_*): by speed
 //     through the robot's calibration, or by pulse width clamped to the pulse bounds.
 //   - BenchDribble runs the roller at the given speed (clamped to the dribbler's
 //     limit) for the given duration, at most kMaxBenchDribble_ms, then stops it. A
 //     command frame asking for a non-zero dribbler speed ends it (the command wins);
-//     a command with the dribbler at zero leaves it running. Link loss stops it.
+//     a command with the dribbler at zero leaves it running (the failsafe stops it).
 //   - ParamRead / ParamWrite go through the parameter table (params/param_table.hpp)
 //     and are answered with a ParamValue frame. A write is checked against the table,
 //     then the configuration with the new value is handed to the owning module's
 //     reconfigure(); if the module refuses, the old value stays (OutOfRange).
-// The wheels move only on command frames: without one for the failsafe timeout they
-// brake to zero, even while bench frames keep the link (and the kicker's charge) up.
 //   - BenchWheel turns one wheel on its own (the others held at zero) for the given
 //     duration, at most kMaxBenchDribble_ms; a command frame with a non-zero velocity
-//     ends it, and like every wheel motion it needs command frames (the failsafe brakes).
+//     ends it, and like every wheel motion it obeys the failsafe rule.
 //   - Flash frames go to the image updater (boot/image_updater.hpp), which writes a new
 //     image into the inactive image area; FlashQuery is answered with its status, and a
 //     committed image's FlashRestart restarts the robot (hal::SystemReset) into its
@@ -28,10 +26,10 @@
 // here on its own task, in ticks that neither decoded a frame nor sent telemetry.
 #include <cstdint>
 
-#include "app/robot_config.hpp"
 #include "app/scheduler.hpp"
 #include "ballsense/ball_sense.hpp"
 #include "boot/image_updater.hpp"
+#include "config/robot_config.hpp"
 #include "dribbler/dribbler.hpp"
 #include "kicker/kicker.hpp"
 #include "link/link.hpp"
@@ -130,7 +128,23 @@ class Robot final : private FlashFrameSink {
     [[nodiscard]] bool reconfigure(ParamModule module);
     [[nodiscard]] ParamReadings readings() const;
 
+    // The robot's own state first, the modules after it: every tick reads it, and
+    // the SH2A reaches the start of an object with the shortest instructions.
     hal::AnalogInputs& analog_;
+    hal::SystemReset& reset_;
+    Scheduler<kRobotTaskCount> scheduler_{};
+    bool configured_ = false;
+    bool telemetry_deferred_ = false;
+    bool bench_dribble_ = false;
+    bool bench_wheel_ = false;
+    float battery_V_ = 0.0f;
+    std::uint16_t boot_faults_ = 0;
+    RunningImage image_{};
+    hal::Micros now_us_ = 0;  // of the last configure or tick
+    std::uint32_t ticks_ = 0;
+    std::uint32_t persisted_changes_ = 0;
+    hal::Micros bench_dribble_until_us_ = 0;
+    hal::Micros bench_wheel_until_us_ = 0;
     Link link_;
     MotionController motion_;
     Dribbler dribbler_;
@@ -138,21 +152,7 @@ class Robot final : private FlashFrameSink {
     Kicker kicker_;
     ParamKeeper keeper_;
     ImageUpdater updater_;
-    hal::SystemReset& reset_;
-    Scheduler<kRobotTaskCount> scheduler_{};
     RobotConfig config_{};
-    bool configured_ = false;
-    bool telemetry_deferred_ = false;
-    float battery_V_ = 0.0f;
-    std::uint16_t boot_faults_ = 0;
-    RunningImage image_{};
-    hal::Micros now_us_ = 0;  // of the last configure or tick
-    std::uint32_t ticks_ = 0;
-    std::uint32_t persisted_changes_ = 0;
-    bool bench_dribble_ = false;
-    hal::Micros bench_dribble_until_us_ = 0;
-    bool bench_wheel_ = false;
-    hal::Micros bench_wheel_until_us_ = 0;
 };
 
 }  // namespace rd::fw
