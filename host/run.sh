@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job, one after the other:
 #   0. a match: rd sim, our play book against the scripted opponent, 120 simulated
-#      seconds headless (the built-in simulator, firmware-in-the-loop robots);
+#      seconds in real time, watched in the browser at the URL it prints (the web view at
+#      ${RD_VIEW_ADDRESS:-127.0.0.1:8080}; RD_HEADLESS=1: headless, as fast as it goes);
 #   1. the robots on the desk and the radio to them: six simulated robots (the real
 #      firmware on a physical model, behind simulated Futaba modems) on a pseudo-terminal
 #      (`rd robot`), one of them on the bench (`rd bench`: status, a kick), and a new
@@ -17,7 +18,11 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 cmake --preset native >/dev/null
 cmake --build --preset native -j "${RD_JOBS:-2}" --target rd make_match_log play_log_udp
 rd=./build/native/host/rd
-timeout 900 "$rd" sim --headless --duration 120 --seed 1 --opponent scripted
+if [[ -n ${RD_HEADLESS:-} ]]; then
+    timeout 900 "$rd" sim --headless --duration 120 --seed 1 --opponent scripted
+else
+    timeout 900 "$rd" sim --duration 120 --seed 1 --opponent scripted --view-address "${RD_VIEW_ADDRESS:-127.0.0.1:8080}"
+fi
 work=$(mktemp -d)
 robot_pid=
 cleanup() {

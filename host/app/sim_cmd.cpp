@@ -10,6 +10,7 @@
 #include "rd/loop/recorder.hpp"
 #include "rd/sim/match.hpp"
 #include "rd/sim/scripted_opponent.hpp"
+#include "rd/view/view_link.hpp"
 
 namespace rd::app {
 
@@ -63,7 +64,10 @@ CLI::App* add_sim_command(CLI::App& app, SimOptions& o) {
     CLI::App* c = app.add_subcommand("sim", "Play a match in the built-in simulator (firmware-in-the-loop robots)");
     c->add_option("--duration", o.duration_s, "Simulated seconds of the match (both halves, half time, kickoffs)")
         ->check(CLI::Range(10.0, 36000.0));
-    c->add_flag("--headless", o.headless, "No view; as fast as possible unless --speed");
+    CLI::Option* headless = c->add_flag("--headless", o.headless, "No view; as fast as possible unless --speed");
+    c->add_flag("--view", o.view.enabled, "Serve the web view (the default without --headless)")->excludes(headless);
+    c->add_option("--view-address", o.view.address, "The view's HOST:PORT (overrides [view] address)")
+        ->excludes(headless);
     c->add_option("--speed", o.speed, "Simulated seconds per wall second (0: as fast as possible)")
         ->check(CLI::NonNegativeNumber);
     c->add_option("--seed", o.seed, "Seed of every random thing in the match (same seed, same match)");
@@ -145,6 +149,14 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         }
         recorder.emplace(std::move(w.value()));
     }
+    // The view watches our team: its loop publishes into `store`; the link is made once the
+    // match exists (it needs our pipeline), so the hooks forward to it then.
+    std::unique_ptr<view::ViewServer> server;
+    if (!o.headless && !(server = start_view(ViewFlags{true, o.view.address, false}, host, "sim"))) return 1;
+    world::WorldStore store;
+    std::optional<view::ViewLink> link;
+    loop::LoopHooks link_hooks;
+    ControllerHandles handles;
     std::array<sim::TeamSetup, 2> setups;
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
         sim::TeamSetup& s = setups[static_cast<std::size_t>(team)];
@@ -155,7 +167,7 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         s.host.radio.team_id = mc.world.radio_team_id[static_cast<std::size_t>(team)];
         std::string error;
         if (team == ours || o.opponent == "playbook") {
-            s.controller = make_controller("engine", s.host, error);
+            s.controller = make_controller("engine", s.host, error, team == ours ? &handles : nullptr);
         } else {
             s.controller = std::make_unique<sim::ScriptedOpponent>();
         }
@@ -164,12 +176,30 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
             return 2;
         }
         if (team == ours && recorder) s.recorder = &*recorder;
+        if (team == ours && server) {
+            s.store = &store;
+            s.hooks.on_snapshot = [&](const world::Snapshot& snap) {
+                if (link_hooks.on_snapshot) link_hooks.on_snapshot(snap);
+            };
+            s.hooks.on_tick = [&](const world::Snapshot& snap, const soccer::Decision& d, const loop::CommandBatch& b) {
+                if (link_hooks.on_tick) link_hooks.on_tick(snap, d, b);
+            };
+            s.between_packets = [&] {
+                if (link) link->apply_requests();
+            };
+        }
     }
-    if (!o.headless) fmt::print(stderr, "rd sim: no view yet (issue 12); running as with --headless\n");
     auto match = sim::Match::create(mc, std::move(setups), ours);
     if (!match) {
         fmt::print(stderr, "rd sim: {}\n", match.message());
         return 1;
+    }
+    if (server) {
+        // Our colour, robot count and play lock from the page; the simulator's own pause,
+        // step and speed are not settable from it yet.
+        link.emplace(*server, "sim",
+                     view::ViewTargets{&match.value()->pipeline(ours), handles.engine, nullptr, handles.plays}, store);
+        link_hooks = link->hooks();
     }
     auto progress = [&](const sim::Progress& p) {
         if (o.quiet) return;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rd/config/host_config.hpp"
+#include "view_setup.hpp"
 
 namespace rd::app {
 
@@ -34,6 +35,7 @@ struct SimOptions {
     std::vector<std::string> cut_links;  // ID@SECONDS, our team
     double progress_every_s = 10.0;
     bool quiet = false;
+    ViewFlags view;  // without --headless the view is on; --view-address HOST:PORT
 };
 
 CLI::App* add_sim_command(CLI::App& app, SimOptions& options);

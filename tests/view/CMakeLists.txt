@@ -8,7 +8,7 @@ rd_add_cpputest(view_tests GROUPS ViewRequest Playback ViewMessage ViewServer)
 
 # Debian's own python (the selenium and PIL packages are its), not one earlier on PATH.
 find_program(RD_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-foreach(case page settings playback fps)
+foreach(case page settings playback fps sim)
     rd_add_test(view-browser-${case}
         COMMAND ${RD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/view_browser_test.py ${case} --rd $<TARGET_FILE:rd>
                 --make-log $<TARGET_FILE:make_match_log> --playbook ${PROJECT_SOURCE_DIR}/host/playbook

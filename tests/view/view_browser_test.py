@@ -274,9 +274,32 @@ def case_fps(args, driver):
         rd.stop()
 
 
+def case_sim(args, driver):
+    """rd sim with the view: the match in the page, a setting from the page reaching our team."""
+    rd = Rd([args.rd, "sim", "--duration", "12", "--speed", "1", "--seed", "3", "--quiet", "--playbook", args.playbook],
+            args.work, "sim")
+    try:
+        driver.get(rd.url)
+        f = wait_for("a frame of the match", lambda: (lambda f: f if f and f["decision"] else None)(frame(driver)), 30)
+        check(f["status"]["source"] == "sim", f"source: {f['status']['source']}")
+        check(len(f["snapshot"]["ours"]) == 6 and len(f["snapshot"]["theirs"]) == 6, "6 robots a side seen")
+        check(len(f["decision"]["commands"]) == 6, "our 6 robots commanded")
+        Select(driver.find_element(By.ID, "play_lock")).select_by_value("defend")
+        f = wait_for("the play locked to defend",
+                     lambda: (lambda f: f if f and f["decision"]["debug"]["play"] == "defend" else None)(frame(driver)))
+        check("forced" in f["decision"]["debug"]["play_reason"], f"reason: {f['decision']['debug']['play_reason']}")
+        driver.save_screenshot(os.path.join(args.work, "sim.png"))
+        errors = console_errors(driver)
+        check(not errors, f"console errors: {errors}")
+        # The match ends by itself; rd sim must then exit 0.
+        rd.proc.wait(90)
+    finally:
+        rd.stop()
+
+
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("case", choices=["page", "settings", "playback", "fps"])
+    p.add_argument("case", choices=["page", "settings", "playback", "fps", "sim"])
     p.add_argument("--rd", required=True)
     p.add_argument("--make-log", required=True)
     p.add_argument("--playbook", required=True)

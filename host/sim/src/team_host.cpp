@@ -41,6 +41,7 @@ Result<std::unique_ptr<TeamHost>, TeamError> TeamHost::open(SimWorld& world, Tea
     std::unique_ptr<TeamHost> t(new TeamHost(std::move(vision_rx.value()), std::move(referee_rx.value())));
     t->color_ = setup.color;
     t->clock_ = &clock;
+    t->between_packets_ = std::move(setup.between_packets);
     t->controller_ = std::move(setup.controller);
     t->pipeline_ = std::make_unique<perception::Pipeline>(loop::pipeline_config(setup.host));
     auto port = std::make_unique<FleetPort>(world.host_port(setup.color), world);
@@ -51,7 +52,7 @@ Result<std::unique_ptr<TeamHost>, TeamError> TeamHost::open(SimWorld& world, Tea
     t->sink_ = std::make_unique<RadioSink>(*t->radio_);
     t->source_ = std::make_unique<loop::UdpSource>(t->vision_rx_, t->referee_rx_, clock);
     t->loop_ = std::make_unique<loop::HostLoop>(
-        loop::LoopParts{*t->pipeline_, clock, t->controller_.get(), t->sink_.get(), setup.recorder, nullptr},
+        loop::LoopParts{*t->pipeline_, clock, t->controller_.get(), t->sink_.get(), setup.recorder, setup.store},
         loop::loop_config(setup.host), std::move(setup.hooks));
     return t;
 }
@@ -65,6 +66,7 @@ Result<Ok, TeamError> TeamHost::receive(std::size_t count) {
         ++got;
         if (auto s = loop_->step(packet_); !s) return fail(TeamError::Record, "recording: " + s.message());
     }
+    if (between_packets_) between_packets_();
     return Ok{};
 }
 

@@ -98,6 +98,9 @@ class Match {
     [[nodiscard]] Result<MatchResult, MatchError> run(const std::function<void(const Progress&)>& progress = {});
 
     [[nodiscard]] SimWorld& world() { return *world_; }
+    [[nodiscard]] perception::Pipeline& pipeline(TeamColor team) {
+        return teams_[static_cast<std::size_t>(team)]->pipeline();
+    }
 
    private:
     explicit Match(const MatchConfig& config);

@@ -6,6 +6,7 @@
 // loop's clock is simulated time, and the simulator hands the loop each datagram it sent
 // before it moves on (lockstep), so a match is a function of its seed.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "rd/radio/modem_radio.hpp"
 #include "rd/sim/sim_world.hpp"
 #include "rd/vision/udp_receiver.hpp"
+#include "rd/world/world_store.hpp"
 
 namespace rd::sim {
 
@@ -50,8 +52,10 @@ struct TeamSetup {
     TeamColor color = TeamColor::Yellow;
     config::HostConfig host;  // team colour, radio team id, loop, tracker, soccer settings
     std::unique_ptr<soccer::Controller> controller;
-    loop::Recorder* recorder = nullptr;  // --record: this team's loop writes the SSL log
-    loop::LoopHooks hooks;               // per snapshot and per tick (the view's seam)
+    loop::Recorder* recorder = nullptr;     // --record: this team's loop writes the SSL log
+    loop::LoopHooks hooks;                  // per snapshot and per tick (the view's seam)
+    world::WorldStore* store = nullptr;     // where the loop publishes its snapshots (the view reads them); null: none
+    std::function<void()> between_packets;  // after each batch of datagrams (the view's settings are applied then)
 };
 
 enum class TeamError : std::uint8_t { Socket, Lost, Record };
@@ -92,6 +96,7 @@ class TeamHost {
     const loop::Clock* clock_ = nullptr;
     radio::RadioEvents events_;
     loop::Packet packet_;
+    std::function<void()> between_packets_;
 };
 
 }  // namespace rd::sim
