@@ -10,8 +10,6 @@ add_library(rd_motion STATIC
     src/intercept_paper.cpp
     src/intercept_best.cpp
     src/route_world.cpp
-    src/route_motion.cpp
-    src/route_graph.cpp
     src/route.cpp
     src/robot_command.cpp)
 target_include_directories(rd_motion PUBLIC include)

@@ -12,9 +12,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRootTolerance_s = 1e-6;  // the plans synchronise to 1 us too
 constexpr double kHorizon_s = 60;          // meets later than this are not looked for
-constexpr double kSecantReach = 1.2;       // step past the secant's root by this factor
-constexpr double kJumpWidth_s = 1e-4;
-constexpr double kJumpGap_s = 1e-3;
 
 // Time at which the ball (on its straight path) first leaves the field; infinite if it
 // stops inside; 0 if it is outside already.
@@ -39,8 +36,6 @@ struct Model {
     double offset;
     Eigen::Vector2d ball_dir;
     double frame;
-    // The splits the last lateness() found in each frame: the next T's search starts there.
-    mutable Trajectory2D::SplitHint ball_frame_split, direct_frame_split;
 
     // The frame along the way to the goal (the other frame tried besides the ball's).
     [[nodiscard]] double direct_frame(const State2D& goal) const {
@@ -55,18 +50,13 @@ struct Model {
         return Trajectory2D::plan_in_frame(r.robot, goal.pos, goal.vel, l, frame);
     }
     // How much later than the ball the robot can be at R'(T) with V'_B(T) (infinite when it
-    // cannot match that velocity). Early counts only where the plan can be slowed to take
-    // exactly T (else infinite too), so lateness(T) <= 0 is exactly when exact_plan(T) is.
+    // cannot match that velocity); the final plan checks that the axes can be synchronised.
     [[nodiscard]] double lateness(double T) const {
         const State2D goal = target(T);
         if (goal.vel.norm() > r.limits.v_max_mps) return kInf;
-        const auto late = [&](double frame_angle, Trajectory2D::SplitHint& hint) {
-            const Trajectory2D::Reach reach =
-                Trajectory2D::reach(r.robot, goal.pos, goal.vel, r.limits, frame_angle, T, &hint);
-            const double l = reach.min_duration - T;
-            return l > 0 || reach.exact ? l : kInf;
-        };
-        return std::min(late(frame, ball_frame_split), late(direct_frame(goal), direct_frame_split));
+        return std::min(Trajectory2D::min_duration(r.robot, goal.pos, goal.vel, r.limits, frame),
+                        Trajectory2D::min_duration(r.robot, goal.pos, goal.vel, r.limits, direct_frame(goal))) -
+               T;
     }
     // A lower bound of lateness(): the 1-D time along the line to R'(T) (a projection of the
     // 2-D problem, so no 2-D plan is faster), at a small part of the cost.
@@ -80,43 +70,34 @@ struct Model {
                                    r.limits.accel_mps2, r.limits.decel_mps2) -
                T;
     }
-    // A plan that reaches R'(T) with V'_B(T) exactly at T (false: none), in the frame that
-    // can, the faster one first.
+    // A plan that reaches R'(T) with V'_B(T) exactly at T (false: none).
     [[nodiscard]] bool exact_plan(double T, State2D& goal, Trajectory2D& plan) const {
         goal = target(T);
         if (goal.vel.norm() > r.limits.v_max_mps) return false;
         const double other = direct_frame(goal);
-        const Trajectory2D::Reach in_ball = Trajectory2D::reach(r.robot, goal.pos, goal.vel, r.limits, frame, T);
-        const Trajectory2D::Reach in_other = Trajectory2D::reach(r.robot, goal.pos, goal.vel, r.limits, other, T);
-        const bool other_first = in_other.exact && (!in_ball.exact || in_other.min_duration < in_ball.min_duration);
-        const auto try_frame = [&](const Trajectory2D::Reach& reach, double frame_angle) {
-            return reach.exact &&
-                   Trajectory2D::plan_with_duration(r.robot, goal.pos, goal.vel, r.limits, frame_angle, T, plan);
-        };
-        return other_first ? try_frame(in_other, other) || try_frame(in_ball, frame)
-                           : try_frame(in_ball, frame) || try_frame(in_other, other);
+        const bool direct_faster = Trajectory2D::min_duration(r.robot, goal.pos, goal.vel, r.limits, other) <
+                                   Trajectory2D::min_duration(r.robot, goal.pos, goal.vel, r.limits, frame);
+        return Trajectory2D::plan_with_duration(r.robot, goal.pos, goal.vel, r.limits, direct_faster ? other : frame, T,
+                                                plan) ||
+               Trajectory2D::plan_with_duration(r.robot, goal.pos, goal.vel, r.limits, direct_faster ? frame : other, T,
+                                                plan);
     }
 };
 
-// Illinois regula falsi for f(a) > 0 >= f(b) (or the reverse), a < b. The lateness can jump
-// (a 1-D profile family that stops being possible): a bracket narrower than kJumpWidth_s
-// whose ends are both further than kJumpGap_s from zero holds a jump, not a root (a root
-// there would need a slope above 10), and b is returned without closing in further.
+// Illinois regula falsi for f(a) > 0 >= f(b) (or the reverse), a < b.
 template <typename F>
 double first_root(const F& f, double a, double fa, double b, double fb) {
     int side = 0;
-    double true_a = fa, true_b = fb;  // fa / fb are halved by the Illinois steps
     for (int i = 0; i < 60 && b - a > kRootTolerance_s; ++i) {
-        if (b - a < kJumpWidth_s && std::min(std::abs(true_a), std::abs(true_b)) > kJumpGap_s) break;
         double t = (std::isfinite(fa) && std::isfinite(fb)) ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
         if (!(t > a && t < b) || i % 6 == 5) t = 0.5 * (a + b);
         const double ft = f(t);
         if ((ft > 0) == (fa > 0)) {
-            a = t, fa = ft, true_a = ft;
+            a = t, fa = ft;
             if (side == -1) fb *= 0.5;
             side = -1;
         } else {
-            b = t, fb = ft, true_b = ft;
+            b = t, fb = ft;
             if (side == 1) fa *= 0.5;
             side = 1;
         }
@@ -224,7 +205,7 @@ InterceptResult intercept_best(const InterceptRequest& r) {
     const Eigen::Vector2d ball_dir = speed > 0         ? Eigen::Vector2d(r.ball_vel / speed)
                                      : away.norm() > 0 ? Eigen::Vector2d(away / away.norm())
                                                        : Eigen::Vector2d(1, 0);
-    const Model m{r, ball, offset, ball_dir, std::atan2(ball_dir.y(), ball_dir.x()), {}, {}};
+    const Model m{r, ball, offset, ball_dir, std::atan2(ball_dir.y(), ball_dir.x())};
 
     const double t_exit = exit_time(ball, r.field);
     if (t_exit == 0) {
@@ -246,34 +227,20 @@ InterceptResult intercept_best(const InterceptRequest& r) {
         if (InterceptResult early = first_exact(r, m, t, t_end); early.ok) return early;
     }
     const auto lateness = [&](double T) { return m.lateness(T); };
-    double t_prev = 0, g_prev = kInf;  // the full lateness before t (for a secant step)
-    bool g_full = true;                // g is lateness(t), not its bound
     while (t < t_end) {
-        double step = std::isfinite(g) ? std::clamp(0.3 * g, 0.02, 0.2) : 0.1;
-        // Closing in on the meet steadily: a step a little past where the last two lateness
-        // values put it, so that the next one brackets it.
-        if (g_full && std::isfinite(g) && g > 0 && g < g_prev) {
-            step = std::clamp(std::max(step, kSecantReach * g * (t - t_prev) / (g_prev - g)), 0.02, 0.2);
-        }
-        const double next = std::min(t + step, t_end);
         // Clearly late by the cheap bound: step on without planning.
+        const double step = std::isfinite(g) ? std::clamp(0.3 * g, 0.02, 0.2) : 0.1;
+        const double next = std::min(t + step, t_end);
         const double b = m.lateness_bound(next);
-        const bool full = !(b > 0.05 && next < t_end);
-        const double g_next = full ? m.lateness(next) : b;
+        const double g_next = b > 0.05 && next < t_end ? b : m.lateness(next);
         if (g_next <= 0) {
             const double T = first_root(lateness, t, g, next, g_next);
             State2D goal;
             Trajectory2D plan;
-            // Just past a jump the stretch to T can still fail by a hair: a little later.
-            for (const double later : {0.0, 1e-5, 1e-4}) {
-                if (T + later <= next && m.exact_plan(T + later, goal, plan)) {
-                    return finish(r, m, T + later, goal, plan, true, T + later);
-                }
-            }
+            if (m.exact_plan(T, goal, plan)) return finish(r, m, T, goal, plan, true, T);
             if (InterceptResult met = meet_in(r, m, t, next); met.ok) return met;
         }
-        t_prev = t, g_prev = g_full ? g : kInf;
-        t = next, g = g_next, g_full = full;
+        t = next, g = g_next;
     }
     if (t_stop <= t_exit && t_stop <= kHorizon_s) {  // the ball stops on the field: meet it at rest
         const State2D goal = m.target(t_stop);

@@ -1,7 +1,6 @@
 #include "rd/motion/profile_1d.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -25,40 +24,21 @@ struct FamilyPlan {
     double time = std::numeric_limits<double>::infinity();
 };
 
-// Time of the first ramp, v0 up to the peak p (or down to it from above v_max).
-double first_ramp_time(double v0, double p, double inv_accel, double inv_decel) {
-    if (v0 > p) return (v0 - p) * inv_decel;
-    if (v0 >= 0) return (p - v0) * inv_accel;
-    if (p <= 0) return (p - v0) * inv_decel;
-    return -v0 * inv_decel + p * inv_accel;
-}
-
-// Time of the second ramp, the peak p down to v1 <= p.
-double second_ramp_time(double p, double v1, double inv_accel, double inv_decel) {
-    if (v1 >= 0) return (p - v1) * inv_decel;
-    if (p >= 0) return p * inv_decel - v1 * inv_accel;
-    return (p - v1) * inv_accel;
-}
-
 // Profiles whose first ramp goes up (peak >= max(v0, v1)), the second down to v1.
-// Their distance is C + k * peak^2 (both ramps, either sign of the peak: a ramp's distance is
-// its end speed squared over twice its rate, less its start's, and each ramp's rate changes
-// where its velocity crosses zero, which leaves k the same), and their time grows with the
-// peak, so the smallest peak that covers d is the fastest of the family.
-// ia, id: 1 / accel, 1 / decel.
-FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double ia, double id) {
+// Their distance is C + k * peak^2 (both ramps, either sign of the peak) and their time grows
+// with the peak, so the smallest peak that covers d is the fastest of the family.
+FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double accel, double decel) {
     FamilyPlan plan;
-    const double c1 = 0.5 * v1 * v1 * (v1 >= 0 ? id : ia);  // what the second ramp loses to v1
-    if (v0 > v_max) {                                       // brake to v_max first, cruise, then go to v1
-        const double base = 0.5 * v0 * v0 * id - c1;
+    if (v0 > v_max) {  // brake to v_max first, cruise, then go to v1
+        const double base = ramp_distance(v0, v_max, accel, decel) + ramp_distance(v_max, v1, accel, decel);
         if (d < base - kEps * (1 + std::abs(base))) return plan;
         plan.peak = v_max;
         plan.cruise = std::max(0.0, (d - base) / v_max);
     } else {
         const double m = std::max(v0, v1);
-        const double k = 0.5 * (ia + id);
-        const double c = -0.5 * v0 * v0 * (v0 >= 0 ? ia : id) - c1;
-        const double square = (d - c) * (2.0 / (ia + id));
+        const double k = 0.5 * (1.0 / accel + 1.0 / decel);
+        const double c = ramp_distance(v0, m, accel, decel) + ramp_distance(m, v1, accel, decel) - k * m * m;
+        const double square = (d - c) / k;
         if (square < -kEps * (1 + m * m)) return plan;
         const double r = std::sqrt(std::max(0.0, square));
         if (-r >= m - 1e-9 * (1 + std::abs(m))) {
@@ -70,85 +50,13 @@ FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double ia,
         }
         if (plan.peak > v_max) {
             plan.peak = v_max;
-            plan.cruise = std::max(0.0, (d - (k * v_max * v_max + c)) / v_max);
+            const double base = ramp_distance(v0, v_max, accel, decel) + ramp_distance(v_max, v1, accel, decel);
+            plan.cruise = std::max(0.0, (d - base) / v_max);
         }
     }
     plan.valid = true;
-    plan.time = first_ramp_time(v0, plan.peak, ia, id) + plan.cruise + second_ramp_time(plan.peak, v1, ia, id);
+    plan.time = ramp_time(v0, plan.peak, accel, decel) + plan.cruise + ramp_time(plan.peak, v1, accel, decel);
     return plan;
-}
-
-// Ramp to a cruise velocity c, hold it, ramp to v1, all in exactly `duration`. The ramps'
-// time R(c) is piecewise linear in c and their distance D(c) piecewise quadratic, with breaks
-// where c passes 0, v0 or v1. The distance covered, D(c) + c (duration - R(c)), grows with c
-// (its derivative is duration - R(c), as dD/dc = c dR/dc), so the c that covers d is found
-// on the piece where it crosses, exactly (a quadratic there).
-struct CruiseFit {
-    bool ok = false;
-    double cruise = 0, hold = 0;
-};
-
-CruiseFit fit_cruise(double v0, double d, double v1, double v_max, double accel, double decel, double duration) {
-    const auto ramps = [&](double c) { return ramp_time(v0, c, accel, decel) + ramp_time(c, v1, accel, decel); };
-    const auto residual = [&](double c) {
-        return ramp_distance(v0, c, accel, decel) + ramp_distance(c, v1, accel, decel) + c * (duration - ramps(c)) - d;
-    };
-    // The pieces' ends: the limits, 0, v0 and v1 where they lie inside.
-    std::array<double, 5> cuts{-v_max, 0.0, std::clamp(v0, -v_max, v_max), v1, v_max};
-    std::sort(cuts.begin(), cuts.end());
-    // R is least between v0 and v1 and grows outward (convex): the cruise velocities whose
-    // ramps fit in the duration form [lo, hi].
-    const double inner_low = std::clamp(std::min(v0, v1), -v_max, v_max);
-    const double inner_high = std::clamp(std::max(v0, v1), -v_max, v_max);
-    if (ramps(inner_low) > duration + 1e-12) return {};
-    const auto edge = [&](double inside, int step) {  // step -1: toward -v_max, +1: toward +v_max
-        double prev = inside, r_prev = ramps(inside);
-        for (int k = step < 0 ? 4 : 0; k >= 0 && k < 5; k += step) {
-            const double c = cuts[static_cast<std::size_t>(k)];
-            if ((step < 0 && c >= prev) || (step > 0 && c <= prev)) continue;
-            const double r = ramps(c);
-            if (r > duration) return prev + (c - prev) * (duration - r_prev) / (r - r_prev);  // linear on a piece
-            prev = c, r_prev = r;
-        }
-        return prev;
-    };
-    const double lo = edge(inner_low, -1), hi = edge(inner_high, +1);
-    double a = lo, f_a = residual(lo);
-    const double f_hi = residual(hi);
-    const double slack = 1e-12 * (1 + std::abs(d));
-    if (f_a > slack || f_hi < -slack) return {};
-    double b = hi, f_b = f_hi;
-    for (const double c : cuts) {  // the piece where the residual crosses zero
-        if (c <= a || c >= hi) continue;
-        const double f = residual(c);
-        if (f >= 0) {
-            b = c, f_b = f;
-            break;
-        }
-        a = c, f_a = f;
-    }
-    double c = a;
-    if (f_a < 0 && f_b > 0) {
-        // The quadratic through the piece's ends and middle, in u = c - a.
-        const double m = 0.5 * (a + b), f_m = residual(m);
-        const double h = b - a, d1 = (f_m - f_a) / (0.5 * h), d2 = ((f_b - f_m) / (0.5 * h) - d1) / h;
-        const double qa = d2, qb = d1 - d2 * 0.5 * h, qc = f_a;
-        double u = -qc / qb;
-        if (std::abs(qa) * h > 1e-9 * std::abs(qb)) {
-            const double disc = std::sqrt(std::max(0.0, qb * qb - 4 * qa * qc));
-            const double q = -0.5 * (qb + std::copysign(disc, qb));
-            const double u1 = q / qa, u2 = qc / q;
-            u = (u1 >= -1e-12 * h && u1 <= h * (1 + 1e-12)) ? u1 : u2;
-        }
-        c = std::clamp(a + u, a, b);
-        // One Newton step on the exact residual (its slope is duration - R(c)).
-        const double slope = duration - ramps(c);
-        if (slope > 1e-9) c = std::clamp(c - residual(c) / slope, a, b);
-    } else if (f_b <= 0) {
-        c = b;
-    }
-    if (std::abs(residual(c)) > 1e-6) return {};
-    return {true, c, std::max(0.0, duration - ramps(c))};
 }
 
 }  // namespace
@@ -171,8 +79,8 @@ double Profile1D::min_time(double x0, double v0, double x1, double v1, double v_
     decel = std::max(decel, kTinyLimit);
     v1 = std::clamp(v1, -v_max, v_max);
     const double d = x1 - x0;
-    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, 1.0 / accel, 1.0 / decel);
-    const FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, 1.0 / accel, 1.0 / decel);
+    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel);
+    const FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel);
     return std::min(up.time, down.time);
 }
 
@@ -183,8 +91,8 @@ Profile1D Profile1D::plan(double x0, double v0, double x1, double v1, double v_m
     v1 = std::clamp(v1, -v_max, v_max);
     const double d = x1 - x0;
 
-    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, 1.0 / accel, 1.0 / decel);
-    FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, 1.0 / accel, 1.0 / decel);  // the mirror image
+    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel);
+    FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel);  // the mirror image
     down.peak = -down.peak;
     const FamilyPlan& best = (up.valid && (!down.valid || up.time <= down.time)) ? up : down;
 
@@ -226,20 +134,41 @@ bool Profile1D::plan_with_duration(double x0, double v0, double x1, double v1, d
         out.finish();
         return true;
     }
-    const CruiseFit fit = fit_cruise(v0, x1 - x0, v1, v_max, accel, decel, duration);
-    if (!fit.ok) return false;
-    out = build(x0, v0, fit.cruise, fit.hold, v1, accel, decel);
+    const Profile1D fastest = plan(x0, v0, x1, v1, v_max, accel, decel);
+    if (duration < fastest.duration() - 1e-9) return false;
+    const double d = x1 - x0;
+    const auto ramps = [&](double c) { return ramp_time(v0, c, accel, decel) + ramp_time(c, v1, accel, decel); };
+    const auto residual = [&](double c) {
+        return ramp_distance(v0, c, accel, decel) + ramp_distance(c, v1, accel, decel) + c * (duration - ramps(c)) - d;
+    };
+    // The cruise velocities whose ramps fit in the duration form [low, high] around [v1, v0];
+    // the distance covered goes from its least to its most over it.
+    const double inner_low = std::min(std::min(v0, v_max), v1), inner_high = std::max(std::min(v0, v_max), v1);
+    if (ramps(inner_low) > duration + 1e-12) return false;
+    const auto edge = [&](double inside, double outside) {
+        if (ramps(outside) <= duration) return outside;
+        for (int i = 0; i < 40; ++i) {
+            const double mid = 0.5 * (inside + outside);
+            (ramps(mid) > duration ? outside : inside) = mid;
+        }
+        return inside;
+    };
+    double lo = edge(inner_low, -v_max), hi = edge(inner_high, v_max);
+    double r_lo = residual(lo);
+    if ((r_lo > 0) == (residual(hi) > 0)) return false;
+    for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        const double r = residual(mid);
+        if ((r > 0) == (r_lo > 0)) {
+            lo = mid, r_lo = r;
+        } else {
+            hi = mid;
+        }
+    }
+    const double c = 0.5 * (lo + hi);
+    out = build(x0, v0, c, std::max(0.0, duration - ramps(c)), v1, accel, decel);
     out.end_ = {x1, v1};
-    return std::abs(out.duration_ - duration) < 1e-6;
-}
-
-bool Profile1D::can_take(double v0, double d, double v1, double v_max, double accel, double decel, double duration) {
-    v_max = std::max(v_max, kTinyLimit);
-    accel = std::max(accel, kTinyLimit);
-    decel = std::max(decel, kTinyLimit);
-    v1 = std::clamp(v1, -v_max, v_max);
-    if (d == 0 && v0 == 0 && v1 == 0) return true;
-    return fit_cruise(v0, d, v1, v_max, accel, decel, duration).ok;
+    return std::abs(out.duration_ - duration) < 1e-6 && std::abs(residual(c)) < 1e-6;
 }
 
 Profile1D Profile1D::from_segments(double x0, double v0, const Segment* segments, std::size_t count) {
@@ -281,30 +210,6 @@ State1D Profile1D::at(double t) const {
     const double a = segments_[i].accel_mps2;
     const State1D& s = segment_start_[i];
     return {s.pos + s.vel * dt + 0.5 * a * dt * dt, s.vel + a * dt};
-}
-
-State1D Profile1D::at(double t, std::size_t& segment) const {
-    if (t <= 0) return start_;
-    if (t >= duration_) return {end_.pos + end_.vel * (t - duration_), end_.vel};
-    while (segment + 1 < count_ && segment_t0_[segment + 1] <= t) ++segment;
-    const double dt = t - segment_t0_[segment];
-    const double a = segments_[segment].accel_mps2;
-    const State1D& s = segment_start_[segment];
-    return {s.pos + s.vel * dt + 0.5 * a * dt * dt, s.vel + a * dt};
-}
-
-std::array<double, 2> Profile1D::extent() const {
-    std::array<double, 2> out{start_.pos, start_.pos};
-    const auto take = [&](double x) { out = {std::min(out[0], x), std::max(out[1], x)}; };
-    for (std::size_t i = 0; i < count_; ++i) {
-        const State1D& s = segment_start_[i];
-        const double a = segments_[i].accel_mps2, d = segments_[i].duration_s;
-        // The velocity crosses zero inside the segment: a turning point.
-        if (a != 0 && s.vel * (s.vel + a * d) < 0) take(s.pos - 0.5 * s.vel * s.vel / a);
-        take(s.pos + s.vel * d + 0.5 * a * d * d);
-    }
-    take(end_.pos);
-    return out;
 }
 
 double Profile1D::accel_at(double t) const {

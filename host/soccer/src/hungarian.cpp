@@ -1,32 +1,16 @@
 #include "rd/soccer/hungarian.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace rd::soccer {
 
 // Rows are added one at a time; for each, a shortest augmenting path over reduced costs
 // (Dijkstra-like, with row and column potentials u, v) extends the matching.
-std::vector<std::size_t> min_cost_assignment(const std::vector<std::vector<double>>& given) {
-    const std::size_t n = given.size();
+std::vector<std::size_t> min_cost_assignment(const std::vector<std::vector<double>>& cost) {
+    const std::size_t n = cost.size();
     if (n == 0) return {};
-    const std::size_t m = given[0].size();
+    const std::size_t m = cost[0].size();
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    // A cost that is not a number (a robot seen nowhere) would stall the search for good:
-    // it costs more than any finite pairing instead.
-    double largest = 0.0;
-    for (const auto& row : given) {
-        for (const double c : row) {
-            if (std::isfinite(c)) largest = std::max(largest, std::abs(c));
-        }
-    }
-    std::vector<std::vector<double>> cost = given;
-    for (auto& row : cost) {
-        for (double& c : row) {
-            if (!std::isfinite(c)) c = 2.0 * largest * static_cast<double>(n) + 1.0;
-        }
-    }
     // 1-based with a virtual column 0, as the classic formulation.
     std::vector<double> u(n + 1, 0.0), v(m + 1, 0.0);
     std::vector<std::size_t> row_of_col(m + 1, 0), way(m + 1, 0);

@@ -47,13 +47,11 @@ bool way_free(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::vec
     return true;
 }
 
-// Never drive toward a defense area the robot may not enter, across the line a set play
-// draws or past the field lines (+ margin) faster than it can stop before it: the
-// planner's way is time-optimal and may graze them (it knows none of the lines, and its
-// two axes share the braking, so the one toward a line may brake late), and the robot
-// lags its commands.
+// Never drive toward a defense area the robot may not enter, or across the line a set
+// play draws, faster than it can stop before it: the planner's way is time-optimal and
+// may graze them (it knows neither line), and the robot lags its commands.
 Eigen::Vector2d shield(const Eigen::Vector2d& v, const Eigen::Vector2d& p, const Field& field, const RobotRules& rules,
-                       const std::optional<Eigen::Vector2d>& ball, double field_margin_m, double decel_mps2) {
+                       const std::optional<Eigen::Vector2d>& ball, double decel_mps2) {
     Eigen::Vector2d out = v;
     const auto cap = [&](const Field::Gap& gap) {
         if (gap.distance_m <= 0.0) return;  // inside: the way out is the only way
@@ -68,11 +66,6 @@ Eigen::Vector2d shield(const Eigen::Vector2d& v, const Eigen::Vector2d& p, const
     if (ball && rules.ball_keepout_m && (*ball - p).norm() > 1e-9) {
         cap({std::max(1e-9, (*ball - p).norm() - *rules.ball_keepout_m), (*ball - p).normalized()});
     }
-    const double edge_x = field.half_length() - field_margin_m, edge_y = field.half_width() - field_margin_m;
-    cap({edge_x - p.x(), {1.0, 0.0}});
-    cap({edge_x + p.x(), {-1.0, 0.0}});
-    cap({edge_y - p.y(), {0.0, 1.0}});
-    cap({edge_y + p.y(), {0.0, -1.0}});
     if (rules.max_x) cap({std::max(1e-9, *rules.max_x - p.x()), {1.0, 0.0}});
     if (rules.min_x) cap({std::max(1e-9, p.x() - *rules.min_x), {-1.0, 0.0}});
     return out;
@@ -165,8 +158,7 @@ codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot&
         if (velocity.norm() > limits.v_max_mps) velocity *= limits.v_max_mps / velocity.norm();
     }
     velocity = shield(velocity, me.pos_m, s.field, rules,
-                      s.ball_seen ? std::optional<Eigen::Vector2d>(s.ball_m) : std::nullopt,
-                      rules_config.field_margin_m, limits.decel_mps2);
+                      s.ball_seen ? std::optional<Eigen::Vector2d>(s.ball_m) : std::nullopt, limits.decel_mps2);
     const motion::HeadingPlan turn =
         motion::plan_heading(me.theta_rad, me.omega_radps, intent.heading_rad, robot.angular, robot.period_s);
     motion::Actuators actuators;

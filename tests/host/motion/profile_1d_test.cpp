@@ -105,10 +105,7 @@ TEST(Profile1D, RandomProfilesEndRightWithinTheirLimitsAndBeatEveryOtherPeak) {
         // A longer duration is met exactly (when a lower cruise velocity allows it); a shorter
         // one than the optimum never.
         Profile1D stretched;
-        const bool can = Profile1D::can_take(v0, x1, v1, v_max, accel, decel, p.duration() * 1.3 + 0.1);
-        CHECK_EQUAL(can, Profile1D::plan_with_duration(0, v0, x1, v1, v_max, accel, decel, p.duration() * 1.3 + 0.1,
-                                                       stretched));
-        if (can) {
+        if (Profile1D::plan_with_duration(0, v0, x1, v1, v_max, accel, decel, p.duration() * 1.3 + 0.1, stretched)) {
             ++stretched_ok;
             DOUBLES_EQUAL(p.duration() * 1.3 + 0.1, stretched.duration(), 1e-6);
             check_ends(stretched, x1, v1);
@@ -119,55 +116,9 @@ TEST(Profile1D, RandomProfilesEndRightWithinTheirLimitsAndBeatEveryOtherPeak) {
     CHECK(stretched_ok > kCases * 8 / 10);
 }
 
-TEST(Profile1D, PlanWithDurationHandWorked) {
-    // From rest, 2 m in exactly 3 s at accel = decel = 2 (v_max 3): the ramps to c and back
-    // take c / 2 s each and cover c^2 / 2, the hold c (3 - c): 3c - c^2 / 2 = 2, c = 3 - sqrt 5.
-    Profile1D p;
-    CHECK(Profile1D::plan_with_duration(0, 0, 2, 0, 3, 2, 2, 3.0, p));
-    DOUBLES_EQUAL(3.0, p.duration(), 1e-12);
-    DOUBLES_EQUAL(3 - std::sqrt(5.0), p.at(1.5).vel, 1e-9);
-    DOUBLES_EQUAL(2, p.at(3.0).pos, 1e-12);
-    // Moving 1 m/s away from a target 0.5 m ahead: the first ramp crosses zero. Fastest:
-    // brake 0.5 s (0.25 m back), then a triangle over 0.75 m, 2 sqrt(0.75 / 2) s.
-    DOUBLES_EQUAL(0.5 + 2 * std::sqrt(0.375), Profile1D::min_time(0, -1, 0.5, 0, 2, 2, 2), 1e-12);
-    CHECK(Profile1D::plan_with_duration(0, -1, 0.5, 0, 2, 2, 2, 3.0, p));
-    DOUBLES_EQUAL(3.0, p.duration(), 1e-9);
-    DOUBLES_EQUAL(0.5, p.at(3.0).pos, 1e-9);
-    DOUBLES_EQUAL(-1, p.at(0).vel, 0);
-    // Faster than the fastest: never.
-    CHECK_FALSE(Profile1D::can_take(0, 2, 0, 3, 2, 2, 1.99));
-    CHECK(Profile1D::can_take(0, 2, 0, 3, 2, 2, 2.0 + 1e-9));
-}
-
-TEST(Profile1D, SamplingInOrderMatchesAt) {
-    rd::motion::testing::Random random(21);
-    for (int i = 0; i < 500; ++i) {
-        const Profile1D p = Profile1D::plan(0, random.uniform(-3, 3), random.uniform(-4, 4), random.uniform(-2, 2), 2,
-                                            random.uniform(0.5, 4), random.uniform(0.5, 4));
-        std::size_t segment = 0;
-        for (double t = -0.1; t < p.duration() + 0.2; t += 0.013) {
-            const auto a = p.at(t), b = p.at(t, segment);
-            DOUBLES_EQUAL(a.pos, b.pos, 1e-12);
-            DOUBLES_EQUAL(a.vel, b.vel, 1e-12);
-        }
-    }
-}
-
 TEST(Profile1D, PlanWithDurationWaitsWhenAlreadyThere) {
     Profile1D p;
     CHECK(Profile1D::plan_with_duration(2, 0, 2, 0, 2, 3, 3, 1.5, p));
     DOUBLES_EQUAL(1.5, p.duration(), 0);
     DOUBLES_EQUAL(2, p.at(1).pos, 0);
-}
-
-TEST(Profile1D, ExtentHoldsTheTurningPointOfAnOvershoot) {
-    // From 0 at 2 m/s back to 0 at rest: it runs on to v0^2 / (2 decel) = 4 / 6 m, then returns.
-    const Profile1D p = Profile1D::plan(0, 2, 0, 0, 2, 3, 3);
-    const std::array<double, 2> e = p.extent();
-    DOUBLES_EQUAL(0.0, e[0], 1e-9);
-    DOUBLES_EQUAL(2.0 / 3.0, e[1], 1e-9);
-    // Straight from -1 to 1: the ends.
-    const std::array<double, 2> s = Profile1D::plan(-1, 0, 1, 0, 2, 3, 3).extent();
-    DOUBLES_EQUAL(-1.0, s[0], 1e-12);
-    DOUBLES_EQUAL(1.0, s[1], 1e-12);
 }

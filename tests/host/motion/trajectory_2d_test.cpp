@@ -72,52 +72,6 @@ TEST(Trajectory2D, RandomPlansArriveTogetherWithinTheLimits) {
     CHECK(synced > kCases * 95 / 100);
 }
 
-TEST(Trajectory2D, MinDurationAndReachAgreeWithThePlans) {
-    // min_duration() is the plan's duration exactly when the plan is synchronised (infinite
-    // otherwise); reach() says exact exactly when plan_with_duration() finds a plan; a split
-    // hint from a nearby problem changes nothing but the work done.
-    rd::motion::testing::Random random(17);
-    const Limits l{2, 3, 3};
-    int exact = 0, unsynchronized = 0;
-    Trajectory2D::SplitHint hint;
-    for (int i = 0; i < 3000; ++i) {
-        const State2D from{{0, 0}, {random.uniform(-1.5, 1.5), random.uniform(-1.5, 1.5)}};
-        const Eigen::Vector2d to(random.uniform(-3, 3), random.uniform(-3, 3));
-        const Eigen::Vector2d to_vel(random.uniform(-1.4, 1.4), random.uniform(-1.4, 1.4));
-        const double frame = random.uniform(-3, 3);
-        const Trajectory2D t = Trajectory2D::plan_in_frame(from, to, to_vel, l, frame);
-        const double d = Trajectory2D::min_duration(from, to, to_vel, l, frame);
-        if (t.synchronized()) {
-            DOUBLES_EQUAL(t.duration(), d, 1e-9);
-        } else {
-            CHECK(std::isinf(d));
-            ++unsynchronized;
-        }
-        const double duration = (std::isfinite(d) ? d : 2.0) * random.uniform(0.9, 1.6);
-        const Trajectory2D::Reach r = Trajectory2D::reach(from, to, to_vel, l, frame, duration, &hint);
-        Trajectory2D out;
-        CHECK_EQUAL(r.exact, Trajectory2D::plan_with_duration(from, to, to_vel, l, frame, duration, out));
-        if (std::isfinite(d)) DOUBLES_EQUAL(d, r.min_duration, 1e-5);  // the hinted search
-        if (r.exact) {
-            ++exact;
-            DOUBLES_EQUAL(duration, out.duration(), 1e-6);
-            CHECK((out.at(duration).pos - to).norm() < 1e-5);
-            CHECK((out.at(duration).vel - to_vel).norm() < 1e-5);
-        }
-    }
-    CHECK(exact > 1000);
-    CHECK(unsynchronized < 300);
-}
-
-TEST(Trajectory2D, SamplingInOrderMatchesAt) {
-    const Trajectory2D t = Trajectory2D::plan({{0, 0}, {1, -0.5}}, {2, 1}, {0.5, 0.5}, {2, 3, 3});
-    Trajectory2D::Cursor cursor;
-    for (double s = 0; s < t.duration() + 0.5; s += 0.01) {
-        CHECK((t.at(s).pos - t.at(s, cursor).pos).norm() < 1e-12);
-        CHECK((t.at(s).vel - t.at(s, cursor).vel).norm() < 1e-12);
-    }
-}
-
 TEST(Trajectory2D, StartAboveTheShareOfAnAxisKeepsTheSpeedLimit) {
     // Moving 1.9 m/s along y, going far along x: an axis split that gave y less than its
     // speed would let |v| pass 2 m/s while y brakes.
@@ -155,25 +109,4 @@ TEST(Trajectory2D, HeadingTurnsTheShortWayAround) {
     CHECK(h.omega_cmd_radps > 0);
     DOUBLES_EQUAL(2 * std::sqrt(20 * deg / 20), h.duration_s, 1e-9);
     DOUBLES_EQUAL(std::numbers::pi, rd::motion::wrap_angle(-std::numbers::pi), 1e-15);
-}
-
-TEST(Trajectory2D, ExtentHoldsEverySampleAndIsTight) {
-    rd::motion::testing::Random random(21);
-    for (int i = 0; i < 200; ++i) {
-        const State2D from{{random.uniform(-3, 3), random.uniform(-2, 2)},
-                           {random.uniform(-2, 2), random.uniform(-2, 2)}};
-        const Eigen::Vector2d to(random.uniform(-3, 3), random.uniform(-2, 2));
-        const Trajectory2D t = Trajectory2D::plan(from, to, {0, 0}, Limits{});
-        const std::array<Eigen::Vector2d, 2> box = t.extent();
-        Eigen::Vector2d lo = from.pos, hi = from.pos;
-        for (double s = 0; s <= t.duration(); s += 1e-3) {
-            const Eigen::Vector2d p = t.at(s).pos;
-            CHECK(p.x() >= box[0].x() - 1e-9 && p.y() >= box[0].y() - 1e-9);
-            CHECK(p.x() <= box[1].x() + 1e-9 && p.y() <= box[1].y() + 1e-9);
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
-        }
-        // The box of the two axes' extents in the trajectory's own frame: no more than that.
-        CHECK((box[1] - box[0]).norm() <= std::sqrt(2.0) * (hi - lo).norm() + 0.02);
-    }
 }

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <optional>
 #include <random>
 
 #include "kinematic_world.hpp"
@@ -37,19 +36,12 @@ struct Violation {
 };
 
 // Runs the engine on the world for `seconds`; from `settle_s` on, every robot of ours must
-// keep the rules of the moment (check()) and, in stop, its commanded speed limit. A free
-// kick turns into running play once the ball moved, as the game state does.
+// keep the rules of the moment (check()) and, in stop, its commanded speed limit.
 Violation run(KinematicWorld& w, Engine& engine, double seconds, double settle_s, double tolerance_m = 0.03) {
     Violation v;
     const double end = w.t() + seconds;
     const double settled = w.t() + settle_s;
-    const std::optional<Eigen::Vector2d> ball_at_kick =
-        w.snapshot().ball ? std::optional<Eigen::Vector2d>(w.snapshot().ball->pos_m) : std::nullopt;
     while (w.t() < end) {
-        if (w.snapshot().referee.game.phase == Phase::FreeKick && ball_at_kick && w.snapshot().ball &&
-            (w.snapshot().ball->pos_m - *ball_at_kick).norm() > rd::referee::kBallMovedDistance_m) {
-            w.scene().phase(Phase::Running);
-        }
         const Decision d = engine.tick(w.snapshot());
         const Situation s = analyse(w.snapshot());
         if (w.t() >= settled) {
@@ -157,26 +149,10 @@ TEST(Engine, KickoffsKeepOurHalfAndTheCentreCircle) {
     }
 }
 
-// A regression from a 1,300-case sweep of these scenes (the planner with one via point):
-// in their kickoff the centre role stayed at x = 0.66 in their half for good, the centre
-// circle's keep-out between it and our half.
-TEST(Engine, TheirKickoffBringsARobotBackPastTheCentreCircle) {
-    expect_legal(210, Phase::PrepareKickoff, false, 0.0, 0.0);
-}
-
 TEST(Engine, TheirFreeKickKeepsTheDistanceAndOurDefenseAreaFree) {
     for (unsigned seed = 30; seed < 33; ++seed) expect_legal(seed, Phase::FreeKick, false, -2.0, 1.0);
     expect_legal(33, Phase::FreeKick, false, -3.2, -1.3);  // beside our defense area
     expect_legal(34, Phase::FreeKick, false, 3.0, 2.7);
-}
-
-// Regressions from the same sweep: after our free kick, the attacker chasing the ball
-// along the touch line ran past the field lines (+ margin), the braking of its route
-// shared between the axes; the command now never drives toward a line faster than the
-// robot can stop before it.
-TEST(Engine, AfterOurFreeKickTheChaseStaysInTheField) {
-    expect_legal(239, Phase::FreeKick, true, 1.0, 2.0);
-    expect_legal(291, Phase::FreeKick, true, 1.0, 2.0);
 }
 
 TEST(Engine, PenaltiesPutEveryoneBehindTheLine) {

@@ -1,8 +1,6 @@
 #include "rd/soccer/roles.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <numeric>
 #include <random>
 
@@ -144,22 +142,4 @@ TEST(Roles, NoRobotsOrNoRolesAssignNothing) {
     CHECK_EQUAL(0u, assigner.assign(play_with({{"a", 1}}), true, std::vector<Eigen::Vector2d>{{0, 0}}, {}).size());
     const std::vector<rd::world::Robot> robots{robot(1, 0, 0)};
     CHECK_EQUAL(0u, assigner.assign(play_with({}), true, {}, robots).size());
-}
-
-TEST(Hungarian, CostsThatAreNotNumbersCountAsTheWorstAndEndTheSearch) {
-    // A robot whose position is not a number (a bad command integrated) once made the
-    // search loop for good. The assignment avoids such pairs when it can.
-    const double nan = std::nan("");
-    const double inf = std::numeric_limits<double>::infinity();
-    const std::vector<std::vector<double>> cost{{nan, 1.0, 5.0}, {2.0, inf, 1.0}, {1.0, 3.0, nan}};
-    const std::vector<std::size_t> col = min_cost_assignment(cost);
-    CHECK_EQUAL(3u, col.size());
-    CHECK_EQUAL(1u, col[0]);
-    CHECK_EQUAL(2u, col[1]);
-    CHECK_EQUAL(0u, col[2]);
-    // Nothing finite at all: still one distinct column each.
-    const std::vector<std::vector<double>> all_nan(2, std::vector<double>(3, nan));
-    const std::vector<std::size_t> any = min_cost_assignment(all_nan);
-    CHECK_EQUAL(2u, any.size());
-    CHECK(any[0] != any[1] && any[0] < 3 && any[1] < 3);
 }

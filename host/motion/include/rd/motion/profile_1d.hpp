@@ -30,21 +30,13 @@ class Profile1D {
     // cruise velocity, hold it, ramp to v1. False when no such profile exists.
     [[nodiscard]] static bool plan_with_duration(double x0, double v0, double x1, double v1, double v_max, double accel,
                                                  double decel, double duration, Profile1D& out);
-    // Whether plan_with_duration() would find a profile (d = x1 - x0), without building it.
-    [[nodiscard]] static bool can_take(double v0, double d, double v1, double v_max, double accel, double decel,
-                                       double duration);
     // A profile made of given segments (durations >= 0), e.g. the paper's Fig. 8 / Fig. 9 profiles.
     [[nodiscard]] static Profile1D from_segments(double x0, double v0, const Segment* segments, std::size_t count);
 
     [[nodiscard]] double duration() const { return duration_; }
     // t < 0 gives the start state; after the end the end state moves on at the end velocity.
     [[nodiscard]] State1D at(double t) const;
-    // The same, for times that never decrease from call to call: `segment` (0 at first)
-    // remembers where the last one was.
-    [[nodiscard]] State1D at(double t, std::size_t& segment) const;
     [[nodiscard]] double accel_at(double t) const;
-    // The least and the greatest position over [0, duration].
-    [[nodiscard]] std::array<double, 2> extent() const;
     [[nodiscard]] State1D start() const { return start_; }
     [[nodiscard]] State1D end() const { return end_; }
     [[nodiscard]] std::size_t segment_count() const { return count_; }

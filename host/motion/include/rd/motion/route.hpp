@@ -1,17 +1,11 @@
 #pragma once
-// Route planner: a time-optimal 2-D trajectory to the goal, or through via points when the
-// direct one would hit something: robots (moving ones along their predicted path
+// Route planner: a time-optimal 2-D trajectory to the goal, or through one via point when
+// the direct one would hit something: robots (moving ones along their predicted path
 // pos + vel * t, up to a horizon), the defense areas the rules forbid, the ball when asked,
-// the field boundary, and any zone the caller adds as a disc. One via point beside what is
-// hit first; when none is clear, the shortest way round the discs in the way (a visibility
-// graph over octagons round them: U-turns round a disc the robot stands beside, crowds).
-// The goal is first moved to the nearest allowed point (the best reachable point) when it
-// lies inside an obstacle, a forbidden area or outside the field. A robot that starts inside
-// something leaves it first, the way that leaves soonest. Hard obstacles (robots) are what a
-// route brakes for when every way hits one soon; soft ones (rule zones: the areas, the
-// field lines, obstacles marked soft) never make it brake: when no way keeps out of them it
-// takes the one that enters them least. One planner per robot remembers the side it passed
-// on, so replanning every frame does not flip between two equally good ways.
+// and the field boundary. The goal is first moved to the nearest allowed point (the best
+// reachable point) when it lies inside an obstacle, a forbidden area or outside the field.
+// One planner per robot remembers the side it passed on, so replanning every frame does
+// not flip between two equally good ways.
 #include <Eigen/Core>
 #include <span>
 #include <string>
@@ -26,7 +20,6 @@ struct Obstacle {
     Eigen::Vector2d pos{0, 0};
     Eigen::Vector2d vel{0, 0};
     double radius_m = 0.09;
-    bool soft = false;  // a rule zone (e.g. the ball's keep-out), not a body to collide with
 };
 
 struct RouteRequest {
@@ -57,13 +50,10 @@ struct Route {
     Eigen::Vector2d command_vel{0, 0};  // velocity to send now (state after one period)
     State2D sample(double t) const;     // the planned motion
     // Additions.
-    bool collision_free = true;      // false: every way found hits something
-    bool hits_hard = false;          // ... a robot (or the wall); the command brakes if that is soon
-    double soft_depth_m = 0;         // how deep the route enters a soft zone (0 when collision free)
-    bool goal_moved = false;         // the goal was not allowed; path ends at the best reachable point
-    bool leaving = false;            // the robot started inside something; path[1] is the way out
-    int side = 0;                    // -1 / +1: passed right / left of the direct line via a via point; 0 direct
-    std::vector<Trajectory2D> legs;  // from the robot through each via point to the end
+    bool collision_free = true;  // false: every way found hits something (command brakes if soon)
+    bool goal_moved = false;     // the goal was not allowed; path ends at the best reachable point
+    int side = 0;                // -1 / +1: passed right / left of the direct line via a via point; 0 direct
+    Trajectory2D first, second;  // to the via point (or the goal), and on from it
     bool has_via = false;
 };
 
@@ -73,7 +63,8 @@ class RoutePlanner {  // one per robot: remembers its last choice (no oscillatio
     void reset();
 
    private:
-    std::vector<Eigen::Vector2d> previous_vias_;  // last frame's (after any way out)
+    bool has_previous_ = false;
+    Eigen::Vector2d previous_via_{0, 0};
     int previous_side_ = 0;
 };
 

@@ -6,7 +6,6 @@
 // searched so that the two axes need the same time (the paper's fixed split is alpha = 45°).
 #include <Eigen/Core>
 #include <array>
-#include <limits>
 #include <vector>
 
 #include "rd/motion/heading.hpp"
@@ -29,25 +28,9 @@ class Trajectory2D {
                                                     const Eigen::Vector2d& to_vel, const Limits& limits,
                                                     double frame_angle);
     // The duration plan_in_frame() would give (the slower axis of the best split), without
-    // building the profiles or stretching the faster one; infinite when the faster axis
-    // cannot be stretched to it (plan_in_frame() would not be synchronized).
+    // building the profiles or stretching the faster one.
     [[nodiscard]] static double min_duration(const State2D& from, const Eigen::Vector2d& to_pos,
                                              const Eigen::Vector2d& to_vel, const Limits& limits, double frame_angle);
-    // Where a split search ended (w = log tan alpha, and the slope of the log time ratio in
-    // w there), to start a nearby problem's search from.
-    struct SplitHint {
-        double w = std::numeric_limits<double>::quiet_NaN();
-        double slope = std::numeric_limits<double>::quiet_NaN();
-    };
-    // min_duration(), and whether plan_with_duration() would find a plan of exactly `duration`.
-    // split_hint (optional): in, a nearby problem's split (or none); out, this one's.
-    struct Reach {
-        double min_duration = 0;
-        bool exact = false;
-    };
-    [[nodiscard]] static Reach reach(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
-                                     const Limits& limits, double frame_angle, double duration,
-                                     SplitHint* split_hint = nullptr);
     // A plan that takes exactly `duration` (>= the synchronised plan's): both axes of that
     // plan stretched to it with their shares of the limits. False when one cannot be.
     [[nodiscard]] static bool plan_with_duration(const State2D& from, const Eigen::Vector2d& to_pos,
@@ -60,15 +43,7 @@ class Trajectory2D {
     [[nodiscard]] double duration() const { return duration_; }
     // After the end the end state moves on at the end velocity.
     [[nodiscard]] State2D at(double t) const;
-    // The same, for times that never decrease from call to call (sampling in order).
-    struct Cursor {
-        std::size_t first = 0, second = 0;
-    };
-    [[nodiscard]] State2D at(double t, Cursor& cursor) const;
     [[nodiscard]] Eigen::Vector2d accel_at(double t) const;
-    // The smallest box along the field's axes (least corner, greatest corner) that holds the
-    // motion over [0, duration].
-    [[nodiscard]] std::array<Eigen::Vector2d, 2> extent() const;
     // Both axes end within a microsecond of each other (false only when the end velocity
     // leaves no split of the limits that lets the slower axis catch up).
     [[nodiscard]] bool synchronized() const { return synchronized_; }
@@ -78,13 +53,12 @@ class Trajectory2D {
    private:
     struct Split;
     static Split search(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
-                        const Limits& limits, double frame_angle, SplitHint* hint = nullptr);
-    static Trajectory2D from_split(const Eigen::Vector2d& origin, const Split& split, const Limits& limits);
+                        const Limits& limits, double frame_angle);
     Eigen::Vector2d origin_{0, 0};
     Eigen::Vector2d along_{1, 0};
     Profile1D first_, second_;
     double duration_ = 0;
-    std::array<double, 2> share_{0.7071067811865476, 0.7071067811865476};  // the split: cos alpha, sin alpha
+    double alpha_ = 0.25 * 3.141592653589793;  // the split of the limits (first axis: cos)
     bool synchronized_ = true;
 };
 

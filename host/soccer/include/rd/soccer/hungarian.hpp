@@ -6,8 +6,7 @@
 
 namespace rd::soccer {
 
-// cost[r][c]; returns the column of each row. A cost that is not finite counts as more
-// than any finite one.
+// cost[r][c]; returns the column of each row. Costs must be finite.
 [[nodiscard]] std::vector<std::size_t> min_cost_assignment(const std::vector<std::vector<double>>& cost);
 
 }  // namespace rd::soccer
