@@ -33,7 +33,6 @@ std::optional<std::string> ipv4_or_empty(std::string_view s) {
 constexpr std::array kColors{Choice<vision::TeamColor>{"yellow", vision::TeamColor::Yellow},
                              Choice<vision::TeamColor>{"blue", vision::TeamColor::Blue}};
 
-constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true};
 constexpr Range kPort{0, 65535};
 
 // The member counts, checked by structured bindings: a new member breaks the build here.

@@ -3,7 +3,6 @@
 #include "soccer_schema.hpp"
 
 #include <array>
-#include <limits>
 
 namespace rd::config {
 
@@ -14,9 +13,6 @@ using soccer::PossessionConfig;
 using soccer::RulesConfig;
 using soccer::SelectionConfig;
 using soccer::SkillConfig;
-
-constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true};
-constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity()};
 
 constexpr std::array kMethods{Choice<motion::Method>{"best", motion::Method::Best},
                               Choice<motion::Method>{"paper", motion::Method::Paper}};

@@ -34,6 +34,9 @@ struct Range {
     [[nodiscard]] bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && x <= hi; }
 };
 
+inline constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true};  // greater than 0
+inline constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity()};
+
 // What a text value must look like; nullopt when fine, else what was expected.
 using TextCheck = std::optional<std::string> (*)(std::string_view);
 
