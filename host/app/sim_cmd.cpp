@@ -35,6 +35,12 @@ nlohmann::ordered_json team_json(const sim::TeamStats& s) {
     j["stop_speed_violations"] = s.legality.stop_speed;
     j["defense_area_violations"] = s.legality.defense_area;
     j["foul_types"] = s.foul_types;
+    j["placements"] = {{"tried", s.placements.tried},
+                       {"succeeded", s.placements.succeeded},
+                       {"failed", s.placements.failed},
+                       {"mean_time_s", s.placements.succeeded == 0
+                                           ? 0.0
+                                           : std::round(s.placements.time_s / s.placements.succeeded * 1e3) / 1e3}};
     return j;
 }
 
@@ -53,9 +59,9 @@ std::optional<sim::LinkCut> parse_cut(const std::string& text, TeamColor ours) {
 void print_team(const char* name, const sim::TeamStats& s) {
     fmt::print(
         "{:<7} goals {:2}  shots {:3}  possession {:5.1f} %  passes {:3}  intercepts {:3}/{:<3}  fouls {:2}  "
-        "failsafe stops {}\n",
+        "failsafe stops {}  placements {}/{}\n",
         name, s.goals, s.shots, 100.0 * s.possession, s.passes, s.intercepts_succeeded, s.intercepts_tried, s.fouls,
-        s.failsafe_stops);
+        s.failsafe_stops, s.placements.succeeded, s.placements.tried);
 }
 
 }  // namespace
@@ -73,6 +79,10 @@ CLI::App* add_sim_command(CLI::App& app, SimOptions& o) {
     c->add_option("--seed", o.seed, "Seed of every random thing in the match (same seed, same match)");
     c->add_option("--opponent", o.opponent, "playbook (our play book on the other side) or scripted (chase and shoot)")
         ->check(CLI::IsMember({"playbook", "scripted"}));
+    c->add_option("--placement", o.placement,
+                  "controller (the game controller puts the ball at the designated position, as Division B "
+                  "allows; the default) or team (a team that can place the ball places it)")
+        ->check(CLI::IsMember({"team", "controller"}));
     c->add_option("--team", o.team, "Our colour (default [team] color)")->check(CLI::IsMember({"yellow", "blue"}));
     c->add_option("--json", o.json, "Write the result as JSON to this file");
     c->add_option("--record", o.record, "Write our team's SSL log (what rd replay reads; gzip if .gz)");
@@ -120,6 +130,10 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
     mc.game = sim::game_for_duration(o.duration_s);
     mc.game.names[static_cast<std::size_t>(ours)] = "RoboDragons";
     mc.game.names[static_cast<std::size_t>(theirs)] = o.opponent == "playbook" ? "RoboDragons (mirror)" : "scripted";
+    // With --placement team the play book places the ball; the scripted opponent cannot.
+    const bool teams_place = o.placement == "team";
+    mc.game.can_place_ball[static_cast<std::size_t>(ours)] = teams_place;
+    mc.game.can_place_ball[static_cast<std::size_t>(theirs)] = teams_place && o.opponent == "playbook";
     mc.duration_s = o.duration_s;
     mc.speed = o.speed ? *o.speed : (o.headless ? 0.0 : 1.0);
     mc.publish_vision = o.publish_vision;

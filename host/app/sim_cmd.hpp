@@ -17,6 +17,7 @@ struct SimOptions {
     std::optional<double> speed;  // default: 0 with --headless, else 1
     std::uint64_t seed = 1;
     std::string opponent = "scripted";
+    std::string placement = "controller";  // controller | team
     std::optional<std::string> team;
     std::string json;
     std::string record;

@@ -16,11 +16,22 @@ constexpr double kContact_m = 0.008;       // ball surface to robot hull, counte
 constexpr double kTouchHeight_m = 0.15;    // a ball higher flies over the robots
 constexpr double kPlacementInset_m = 0.2;  // free kicks after the ball went out
 constexpr std::int64_t kCheckPeriodNs = 10'000'000;
+constexpr double kBallRadius_m = 0.0215;
+constexpr double kPlacedBallSpeed_mps = 0.05;  // a placed ball lies still
+constexpr double kInterferenceGrace_s = 2.0;   // in the ball's path longer than this interferes
 
 std::int64_t ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 TeamColor other(TeamColor t) { return t == TeamColor::Yellow ? TeamColor::Blue : TeamColor::Yellow; }
 Command for_team(TeamColor t, Command yellow, Command blue) { return t == TeamColor::Yellow ? yellow : blue; }
 double sign_of(double v) { return v < 0.0 ? -1.0 : 1.0; }
+std::size_t at(TeamColor t) { return static_cast<std::size_t>(t); }
+
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm();
+}
 
 }  // namespace
 
@@ -32,9 +43,10 @@ GameController::GameController(const FieldConfig& field, const GameConfig& confi
     msg_.match_type = referee::MatchType::Friendly;
     msg_.yellow.name = config.names[0];
     msg_.blue.name = config.names[1];
+    msg_.yellow.can_place_ball = config.can_place_ball[at(TeamColor::Yellow)];
+    msg_.blue.can_place_ball = config.can_place_ball[at(TeamColor::Blue)];
     for (referee::TeamInfo* t : {&msg_.yellow, &msg_.blue}) {
         t->goalkeeper_id = config.keeper_id;
-        t->can_place_ball = false;  // the controller places the ball
         t->foul_counter = 0;
         t->max_allowed_bots = static_cast<std::uint32_t>(field.robots_per_team);
         t->timeouts_left = 4;
@@ -46,6 +58,7 @@ GameController::GameController(const FieldConfig& field, const GameConfig& confi
     const std::size_t robots = 2 * field.robots_per_team;
     touching_.assign(robots, 0);
     fouled_.assign(robots, 0);
+    interfering_since_ns_.assign(robots, -1);
 }
 
 double GameController::attack_sign(TeamColor t) const {
@@ -79,12 +92,89 @@ void GameController::stop_play(std::int64_t now_ns, referee::GameEvent event, bo
 }
 
 void GameController::free_kick_after_stop(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m) {
+    award_free_kick(now_ns, team, place_m, false);
+}
+
+// The team places the ball itself when it can; otherwise the controller places it during STOP.
+void GameController::award_free_kick(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m,
+                                     bool second_try) {
+    if (!config_.can_place_ball[at(team)]) {
+        controller_places(now_ns, team, place_m);
+        return;
+    }
     msg_.designated_position_m = place_m;
     msg_.next_command = for_team(team, Command::DirectFreeYellow, Command::DirectFreeBlue);
+    pending_team_ = team;
+    pending_ = Pending::Placement;
+    pending_at_ns_ = now_ns + ns(config_.placement_settle_s);
+    next_placement_second_try_ = second_try;
+}
+
+void GameController::controller_places(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m) {
+    msg_.designated_position_m = place_m;
+    msg_.next_command = for_team(team, Command::DirectFreeYellow, Command::DirectFreeBlue);
+    pending_team_ = team;
     place_later_ = {now_ns + ns(0.5 * config_.stop_s), place_m};
     pending_ = Pending::FreeKick;
-    pending_team_ = team;
     pending_at_ns_ = now_ns + ns(config_.stop_s);
+}
+
+void GameController::check_placement(std::int64_t now_ns, const BallState& ball,
+                                     const std::vector<TruthRobot>& robots) {
+    const Placing placing = *placing_;
+    const Eigen::Vector2d target = msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0));
+    const Eigen::Vector2d b = ball.pos_m.head<2>();
+    const double off = (b - target).norm();
+    bool clear = true;
+    for (std::size_t i = 0; i < robots.size() && i < interfering_since_ns_.size(); ++i) {
+        const TruthRobot& r = robots[i];
+        if (r.team == placing.team) {
+            if ((r.state.pos_m - b).norm() - kRobotRadius_m - kBallRadius_m < config_.placement_clearance_m)
+                clear = false;
+            continue;
+        }
+        const bool in_path =
+            distance_to_segment(r.state.pos_m, b, target) - kRobotRadius_m < config_.placement_corridor_m;
+        std::int64_t& since = interfering_since_ns_[i];
+        if (!in_path) {
+            since = -1;
+            continue;
+        }
+        if (since < 0) since = now_ns;
+        if (fouled_[i] == 0 && now_ns - since > ns(kInterferenceGrace_s)) {
+            fouled_[i] = 1;
+            foul(r.team, GameEventType::BotInterferedPlacement, r.id, r.state.pos_m);
+        }
+    }
+    PlacementCounters& counters = counters_[at(placing.team)].placements;
+    const double elapsed_s = static_cast<double>(now_ns - placing.since_ns) * 1e-9;
+    referee::GameEvent e;
+    e.team = placing.team;
+    e.location_m = target;
+    if (off < config_.placement_tolerance_m && ball.vel_mps.head<2>().norm() < kPlacedBallSpeed_mps && clear) {
+        e.type = GameEventType::PlacementSucceeded;
+        e.duration_s = elapsed_s;
+        e.distance_m = off;  // the precision
+        ++counters.succeeded;
+        counters.time_s += elapsed_s;
+        placing_.reset();
+        stop_play(now_ns, e);
+        placed_ns_ = now_ns;
+        placed_by_team_m_ = b;
+        pending_ = Pending::FreeKick;
+        pending_at_ns_ = now_ns + ns(config_.placement_settle_s);
+        return;
+    }
+    if (elapsed_s < config_.placement_timeout_s) return;
+    e.type = GameEventType::PlacementFailed;
+    e.distance_m = off;  // left to place
+    ++counters.failed;
+    placing_.reset();
+    stop_play(now_ns, e);
+    if (placing.second_try)  // both teams failed
+        controller_places(now_ns, other(placing.team), target);
+    else
+        award_free_kick(now_ns, other(placing.team), target, true);
 }
 
 void GameController::foul(TeamColor by, GameEventType type, std::uint8_t robot, const Eigen::Vector2d& where) {
@@ -235,8 +325,7 @@ void GameController::check_stopped(std::int64_t now_ns, const BallState& ball, c
     }
 }
 
-void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball) {
-    (void)ball;
+void GameController::advance_schedule(std::int64_t now_ns) {
     if (place_later_ && now_ns >= place_later_->first) {
         placement_ = place_later_->second;
         place_later_.reset();
@@ -247,6 +336,8 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
         running_ = false;
         kick_pending_ = false;
         place_later_.reset();
+        placing_.reset();
+        placed_by_team_m_.reset();
         if (msg_.stage == Stage::NormalFirstHalf) {
             msg_.stage = Stage::NormalHalfTime;
             pending_ = Pending::SecondHalf;
@@ -289,12 +380,19 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             kick_spot_m = Eigen::Vector2d(0.0, 0.0);
             kick_allowed_ns_ = now_ns;
             break;
+        case Pending::Placement:
+            command(for_team(pending_team_, Command::BallPlacementYellow, Command::BallPlacementBlue), now_ns);
+            placing_ = Placing{pending_team_, now_ns, next_placement_second_try_};
+            ++counters_[at(pending_team_)].placements.tried;
+            std::fill(interfering_since_ns_.begin(), interfering_since_ns_.end(), -1);
+            break;
         case Pending::FreeKick:
             msg_.next_command.reset();
             command(for_team(pending_team_, Command::DirectFreeYellow, Command::DirectFreeBlue), now_ns);
             kick_pending_ = true;
             kicker_ = pending_team_;
-            kick_spot_m = msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0));
+            kick_spot_m = placed_by_team_m_.value_or(msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0)));
+            placed_by_team_m_.reset();
             kick_allowed_ns_ = now_ns;
             break;
         case Pending::SecondHalf:
@@ -316,8 +414,9 @@ void GameController::update(std::int64_t now_ns, const BallState& ball, const st
     if (now_ns - last_check_ns_ >= kCheckPeriodNs) {
         last_check_ns_ = now_ns;
         check_stopped(now_ns, ball, robots);
+        if (placing_) check_placement(now_ns, ball, robots);
     }
-    advance_schedule(now_ns, ball);
+    advance_schedule(now_ns);
 }
 
 std::optional<Eigen::Vector2d> GameController::take_ball_placement() {

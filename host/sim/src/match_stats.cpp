@@ -70,6 +70,7 @@ TeamStats MatchStats::result(TeamColor team, const GameController& gc) const {
     s.goals = gc.score(team);
     s.fouls = gc.counters(team).fouls;
     s.legality = gc.counters(team).legality;
+    s.placements = gc.counters(team).placements;
     s.foul_types = gc.counters(team).foul_types;
     s.possession =
         in_play_ms_ == 0 ? 0.0 : static_cast<double>(possession_ms_[at(team)]) / static_cast<double>(in_play_ms_);

@@ -16,6 +16,10 @@ constexpr double kSetPlayStandoff_m = 0.25;  // behind the ball while waiting fo
 constexpr double kPlacedWithin_m = 0.08;     // the rules accept 0.15 m
 constexpr double kPlacerRetreat_m = 0.3;
 constexpr double kPlacerSpeed_mps = 0.8;
+constexpr double kPlacerPullSpeed_mps = 0.5;  // backwards, the ball held by the dribbler alone
+constexpr double kPlacerStill_mps = 0.3;      // let go of the ball below this speed
+constexpr double kPushRoom_m = 0.3;           // behind the ball, to line up and push it
+constexpr double kPushRoomOutside_m = 0.1;    // ... may lie this far past the field lines
 constexpr double kPlacedSpeed_mps = 0.05;  // the ball lies still
 constexpr double kKeepHeadingWithin_m = 0.2;
 constexpr double kPassArrive_mps = 2.0;
@@ -106,19 +110,34 @@ Intent placer(const SkillContext& c, const world::Robot& me) {
         in.ball_clearance_m = kPlacerRetreat_m - 0.05;
         return in;
     }
+    // A ball by the wall (out over a line) has no room behind it to push it from: take it
+    // from the field side and pull it back on the dribbler, driving backwards.
+    const Eigen::Vector2d to_target = off_target > 1e-6 ? Eigen::Vector2d((*target - s.ball_m) / off_target)
+                                                        : Eigen::Vector2d(1.0, 0.0);
+    const bool pull = !s.field.in_field(s.ball_m - to_target * kPushRoom_m, -kPushRoomOutside_m);
+    const double sense = pull ? -1.0 : 1.0;  // the robot faces the target (push) or away from it (pull)
+    if (ball_at_front(me, s.ball_m) && off_target < kPlacedWithin_m && me.vel_mps.norm() < kPlacerStill_mps) {
+        // There and slow: the dribbler off and still, so the ball comes to rest before we step
+        // back (held on a spinning dribbler it jitters and never lies still).
+        in.target_m = me.pos_m;
+        in.heading_rad = me.theta_rad;
+        in.wants_ball = true;
+        return in;
+    }
     if (ball_at_front(me, s.ball_m)) {
         // Carry it on the dribbler until the ball, not the robot, is on the target; near it,
         // keep the heading (the direction to the target turns wild there).
-        const double heading = off_target > kKeepHeadingWithin_m ? angle_of(*target - s.ball_m) : me.theta_rad;
+        const double heading =
+            off_target > kKeepHeadingWithin_m ? angle_of(sense * (*target - s.ball_m)) : me.theta_rad;
         in.heading_rad = heading;
         in.target_m = *target - unit(heading) * (kFront_m + kBallRadius_m);
-        in.speed_limit_mps = kPlacerSpeed_mps;
+        in.speed_limit_mps = pull ? kPlacerPullSpeed_mps : kPlacerSpeed_mps;
         in.dribbler_radps = static_cast<float>(c.config.dribbler_radps);
         in.wants_ball = true;
         return in;
     }
-    // Get behind it toward the target, dribbler on, no kick.
-    in = play_ball(c, me, *target, codec::KickRequest{});
+    // Get behind it (toward the target, or toward the wall to pull it), dribbler on, no kick.
+    in = play_ball(c, me, pull ? Eigen::Vector2d(s.ball_m - to_target) : *target, codec::KickRequest{});
     in.kick = codec::KickRequest{};
     in.dribbler_radps = static_cast<float>(c.config.dribbler_radps);
     return in;

@@ -2,6 +2,8 @@
 // the ball out and the free kick, defense-area and STOP fouls, the referee message.
 #include "rd/sim/game_controller.hpp"
 
+#include <algorithm>
+
 // Last: CppUTest redefines new for leak detection.
 #include <CppUTest/TestHarness.h>
 
@@ -174,4 +176,126 @@ TEST(GameController, HalfTimeSwapsTheSidesAndTheMatchEnds) {
     f.advance(3.0 + 3.0);
     CHECK_TRUE(f.gc.finished());
     CHECK(f.gc.state().command == Command::Halt);
+}
+
+namespace {
+
+GameConfig blue_places() {
+    GameConfig c;
+    c.can_place_ball[static_cast<std::size_t>(TeamColor::Blue)] = true;
+    return c;
+}
+
+// Yellow robot 2 plays the ball out over the +y touch line at x = 1: blue's free kick at
+// (1, 2.8), placed by blue; the ball lies out at (1, 3.05) when the placement begins.
+void yellow_plays_it_out(Field& f) {
+    f.into_play();
+    f.robots[2].state.pos_m = {1.0, 2.8};
+    f.ball.pos_m = {1.0, 2.9, 0.0215};
+    f.advance(0.01);
+    f.ball.pos_m = {1.0, 3.05, 0.0215};
+    for (std::size_t id = 0; id < 6; ++id) f.robots[id].state.pos_m = {1.0 + 0.3 * static_cast<double>(id), -2.5};
+    f.advance(0.01);
+    CHECK(f.gc.state().command == Command::Stop);
+}
+
+bool has_event(const GameController& gc, rd::referee::GameEventType type) {
+    const auto& events = gc.state().game_events;
+    return std::any_of(events.begin(), events.end(), [&](const auto& e) { return e.type == type; });
+}
+
+}  // namespace
+
+TEST(GameController, ATeamThatCanPlaceTheBallPlacesItThenTakesTheFreeKick) {
+    Field f(blue_places());
+    yellow_plays_it_out(f);
+    f.advance(1.1);
+    CHECK(f.gc.state().command == Command::BallPlacementBlue);
+    DOUBLES_EQUAL(2.8, f.gc.state().designated_position_m->y(), 1e-9);
+    CHECK_TRUE(f.gc.state().blue.can_place_ball);
+    CHECK_FALSE(f.gc.state().yellow.can_place_ball);
+    DOUBLES_EQUAL(3.05, f.ball.pos_m.y(), 1e-9);  // the controller does not move it
+    // Blue robot 3 carries it to 0.1 m from the spot: not placed while it still holds it.
+    f.robots[6 + 3].state.pos_m = {1.0, 2.7 - 0.089 - 0.0215 - 0.02};
+    f.ball.pos_m = {1.0, 2.7, 0.0215};
+    f.advance(0.5);
+    CHECK(f.gc.state().command == Command::BallPlacementBlue);
+    // It steps back 0.1 m: placed.
+    f.robots[6 + 3].state.pos_m.y() -= 0.1;
+    f.advance(0.05);
+    CHECK(f.gc.state().command == Command::Stop);
+    CHECK_TRUE(has_event(f.gc, rd::referee::GameEventType::PlacementSucceeded));
+    const auto& e = f.gc.state().game_events.back();
+    CHECK(e.type == rd::referee::GameEventType::PlacementSucceeded);
+    CHECK(*e.team == TeamColor::Blue);
+    DOUBLES_EQUAL(0.1, *e.distance_m, 1e-9);
+    DOUBLES_EQUAL(0.6, *e.duration_s, 0.02);
+    const auto& p = f.gc.counters(TeamColor::Blue).placements;
+    CHECK_EQUAL(1u, p.tried);
+    CHECK_EQUAL(1u, p.succeeded);
+    f.advance(1.05);
+    CHECK(f.gc.state().command == Command::DirectFreeBlue);
+    DOUBLES_EQUAL(2.7, f.ball.pos_m.y(), 1e-9);  // where blue left it
+    f.advance(0.5);
+    CHECK_FALSE(f.gc.running());  // the kick counts from where the ball lies
+    // The message carries the command and the team's flag.
+    auto m = rd::referee::decode_referee(f.gc.message(f.now));
+    CHECK_TRUE(m.ok());
+    CHECK_TRUE(m.value().blue.can_place_ball);
+}
+
+TEST(GameController, AFailedPlacementGivesTheFreeKickToTheOtherTeam) {
+    Field f(blue_places());
+    yellow_plays_it_out(f);
+    f.advance(1.1);
+    CHECK(f.gc.state().command == Command::BallPlacementBlue);
+    f.advance(29.8);
+    CHECK(f.gc.state().command == Command::BallPlacementBlue);
+    f.advance(0.2);
+    CHECK(f.gc.state().command == Command::Stop);
+    CHECK_TRUE(has_event(f.gc, rd::referee::GameEventType::PlacementFailed));
+    DOUBLES_EQUAL(0.25, *f.gc.state().game_events.back().distance_m, 1e-9);
+    CHECK_EQUAL(1u, f.gc.counters(TeamColor::Blue).placements.failed);
+    // Yellow cannot place: the controller puts the ball there, yellow kicks.
+    f.advance(3.1);
+    CHECK(f.gc.state().command == Command::DirectFreeYellow);
+    DOUBLES_EQUAL(2.8, f.ball.pos_m.y(), 1e-9);
+}
+
+TEST(GameController, WhenBothTeamsFailTheControllerPlacesTheBall) {
+    GameConfig both;
+    both.can_place_ball = {true, true};
+    Field f(both);
+    yellow_plays_it_out(f);
+    f.advance(1.1 + 30.0);
+    CHECK(f.gc.state().command == Command::Stop);
+    f.advance(1.1);
+    CHECK(f.gc.state().command == Command::BallPlacementYellow);  // the other team's try
+    f.advance(30.0);
+    CHECK_EQUAL(1u, f.gc.counters(TeamColor::Yellow).placements.failed);
+    f.advance(3.1);
+    CHECK(f.gc.state().command == Command::DirectFreeBlue);  // back to blue, placed for it
+    DOUBLES_EQUAL(2.8, f.ball.pos_m.y(), 1e-9);
+}
+
+TEST(GameController, AnOpponentInTheBallsPathInterferesAfterTwoSeconds) {
+    Field f(blue_places());
+    yellow_plays_it_out(f);
+    f.advance(1.1);
+    CHECK(f.gc.state().command == Command::BallPlacementBlue);
+    // Yellow robot 4 stands 0.3 m beside the path from the ball to the spot.
+    f.robots[4].state.pos_m = {1.3, 2.9};
+    f.advance(1.9);
+    CHECK_EQUAL(0u, f.gc.counters(TeamColor::Yellow).fouls);
+    f.advance(0.2);
+    CHECK_EQUAL(1u, f.gc.counters(TeamColor::Yellow).fouls);
+    CHECK_EQUAL(1u, f.gc.counters(TeamColor::Yellow).foul_types.at("BOT_INTERFERED_PLACEMENT"));
+    f.advance(3.0);
+    CHECK_EQUAL(1u, f.gc.counters(TeamColor::Yellow).fouls);  // once per robot
+    // 0.6 m away it does not.
+    Field g(blue_places());
+    yellow_plays_it_out(g);
+    g.robots[4].state.pos_m = {1.0 + 0.6 + 0.089, 2.9};
+    g.advance(5.0);
+    CHECK_EQUAL(0u, g.gc.counters(TeamColor::Yellow).fouls);
 }

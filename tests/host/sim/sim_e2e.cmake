@@ -96,3 +96,13 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "2 matches: won [0-2], drawn [0-2], lost [0
 endif()
 file(READ ${WORK}/tournament/summary.json summary)
 expect("${summary}" "matches" EQUAL 2)
+
+# 6. Ball placement by the teams (--placement team): the game controller sends
+#    BALL_PLACEMENT to our play book, which carries the ball towards the spot; the scripted
+#    opponent cannot place, so its free kicks are still placed by the controller.
+sim(placement --duration 40 --seed 1 --opponent scripted --team yellow --placement team)
+expect("${json}" "yellow;placements;tried" GREATER_EQUAL 1)
+expect("${json}" "blue;placements;tried" EQUAL 0)
+foreach(rule stop_speed_violations stop_distance_violations defense_area_violations)
+    expect("${json}" "yellow;${rule}" EQUAL 0)
+endforeach()

@@ -16,11 +16,19 @@
 //     (defender_too_close_to_kick_point), attackers nearer than 0.2 m to the other's
 //     defense area (attacker_too_close_to_defense_area): each a foul, once per robot per
 //     stoppage; STOP distance (0.5 m) is measured and counted, not punished;
-//   - a free kick not taken within 10 s (Division B) is turned into FORCE_START.
-// The ball is placed by the controller (as Division B allows: the simulator puts it at
-// the designated position during STOP); direct free kicks only (the league no longer
-// sends indirect ones). Not enforced: cards, double touch, dribbling distance, kick speed,
-// crashes, pushing, timeouts, robot substitution.
+//   - a free kick not taken within 10 s (Division B) is turned into FORCE_START;
+//   - ball placement before a free kick by the team awarded it, when that team can place
+//     the ball (TeamInfo.can_place_ball): BALL_PLACEMENT_<team> with the designated
+//     position, succeeded once the ball lies still within 0.15 m of it with the placing
+//     team's robots 0.05 m clear (PLACEMENT_SUCCEEDED, with the time taken and the
+//     precision), failed after 30 s (PLACEMENT_FAILED: the free kick goes to the other
+//     team, placed by it or, when it cannot place either, by the controller, as Division
+//     B allows); the other team's robots nearer than 0.5 m to the ball's path for more
+//     than 2 s interfere (BOT_INTERFERED_PLACEMENT), once per robot per placement.
+// A team that cannot place has the ball placed by the controller (the simulator puts it at
+// the designated position during STOP), and so is the ball of every kickoff; direct free
+// kicks only (the league no longer sends indirect ones). Not enforced: cards, double touch,
+// dribbling distance, kick speed, crashes, pushing, timeouts, robot substitution.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -47,6 +55,12 @@ struct GameConfig {
     double stop_distance_m = 0.5;
     double defense_distance_m = 0.2;
     double message_period_s = 0.1;
+    double placement_timeout_s = 30.0;
+    double placement_tolerance_m = 0.15;
+    double placement_clearance_m = 0.05;   // the placing team's robots from the placed ball
+    double placement_corridor_m = 0.5;     // the other team from the ball's path
+    double placement_settle_s = 1.0;       // STOP between a placement's success and the free kick
+    std::array<bool, 2> can_place_ball{false, false};  // per team (yellow, blue)
     std::uint8_t keeper_id = 0;
     TeamColor first_kickoff = TeamColor::Blue;
     std::array<const char*, 2> names{"yellow", "blue"};
@@ -66,10 +80,18 @@ struct Legality {  // robot-frames (100 Hz checks) that broke a rule, per team
     std::uint64_t defense_area = 0;  // attackers within 0.2 m of the other's area while out of play
 };
 
+struct PlacementCounters {  // ball placements by a team
+    std::uint32_t tried = 0;
+    std::uint32_t succeeded = 0;
+    std::uint32_t failed = 0;
+    double time_s = 0.0;  // summed over the successes
+};
+
 struct TeamCounters {
     std::uint32_t fouls = 0;
     std::map<std::string, std::uint32_t> foul_types;  // by the game event's name
     Legality legality;
+    PlacementCounters placements;
 };
 
 class GameController {
@@ -98,17 +120,26 @@ class GameController {
     [[nodiscard]] double attack_sign(TeamColor t) const;
 
    private:
-    enum class Pending : std::uint8_t { None, Stop, Prepare, Start, FreeKick, SecondHalf };
+    enum class Pending : std::uint8_t { None, Stop, Prepare, Start, Placement, FreeKick, SecondHalf };
+
+    struct Placing {
+        TeamColor team = TeamColor::Blue;
+        std::int64_t since_ns = 0;
+        bool second_try = false;  // the other team's, after a failure
+    };
 
     void command(referee::Command c, std::int64_t now_ns);
     void stop_play(std::int64_t now_ns, referee::GameEvent event, bool record = true);
     void free_kick_after_stop(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m);
+    void award_free_kick(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m, bool second_try);
+    void controller_places(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m);
+    void check_placement(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots);
     void foul(TeamColor by, referee::GameEventType type, std::uint8_t robot, const Eigen::Vector2d& where);
     void detect_touches(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots,
                         const std::vector<KickRecord>& kicks);
     void check_running(std::int64_t now_ns, const BallState& ball);
     void check_stopped(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots);
-    void advance_schedule(std::int64_t now_ns, const BallState& ball);
+    void advance_schedule(std::int64_t now_ns);
     [[nodiscard]] bool in_defense_area(const Eigen::Vector2d& p, double sign, double margin) const;
     [[nodiscard]] Eigen::Vector2d outside_defense_area(const Eigen::Vector2d& p, double sign) const;
 
@@ -133,6 +164,10 @@ class GameController {
     bool changed_ = true;
     std::optional<Eigen::Vector2d> placement_;
     std::optional<std::pair<std::int64_t, Eigen::Vector2d>> place_later_;
+    std::optional<Placing> placing_;
+    std::optional<Eigen::Vector2d> placed_by_team_m_;  // where a team left the ball: the kick counts from there
+    bool next_placement_second_try_ = false;
+    std::vector<std::int64_t> interfering_since_ns_;  // per robot: in the corridor since, or -1
     std::optional<Touch> last_touch_;
     std::vector<Touch> touches_;
     std::vector<std::uint8_t> touching_;  // per robot (team-major): in contact at the last update

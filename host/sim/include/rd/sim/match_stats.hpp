@@ -29,6 +29,7 @@ struct TeamStats {
     std::uint32_t failsafe_stops = 0;
     std::uint32_t kicks = 0;
     Legality legality;
+    PlacementCounters placements;
     std::map<std::string, std::uint32_t> foul_types;
 };
 
