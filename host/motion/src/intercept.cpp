@@ -39,7 +39,7 @@ InterceptResult paper(const InterceptRequest& r) {
     out.meet_vel = s.meet_vel;
     out.plan = Trajectory2D::from_axes(r.robot.pos, s.p, s.p_profile, s.q_profile);
     out.command = out.plan.at(r.period_s).vel;
-    out.trajectory = sample_every(out.plan, s.T, r.period_s);
+    if (r.sample_trajectory) out.trajectory = sample_every(out.plan, s.T, r.period_s);
     return out;
 }
 

@@ -115,7 +115,7 @@ InterceptResult finish(const InterceptRequest& r, const Model& m, double T, cons
     out.meet_vel = goal.vel;
     out.plan = plan;
     out.command = plan.at(r.period_s).vel;
-    out.trajectory = sample_every(plan, T, r.period_s);
+    if (r.sample_trajectory) out.trajectory = sample_every(plan, T, r.period_s);
     out.intercepted = intercepted;
     out.ball_time_s = ball_time;
     out.offset_used_m = m.offset;

@@ -95,7 +95,10 @@ Eigen::Vector2d RouteWorld::nearest_allowed(const Eigen::Vector2d& goal, double 
 double RouteWorld::first_hit(const Trajectory2D& first, const Trajectory2D* second) const {
     const double t1 = first.duration();
     const double total = std::min(kCheckHorizon_s, t1 + (second ? second->duration() : 0.0));
-    const auto at = [&](double t) { return (second && t > t1) ? second->at(t - t1).pos : first.at(t).pos; };
+    std::array<std::size_t, 2> first_segments{0, 0}, second_segments{0, 0};
+    const auto at = [&](double t) {
+        return (second && t > t1) ? second->at(t - t1, second_segments).pos : first.at(t, first_segments).pos;
+    };
     for (double t = kSampleStep_s; t < total + kSampleStep_s; t += kSampleStep_s) {
         const double tt = std::min(t, total);
         if (hits(at(tt), tt)) return tt;

@@ -139,6 +139,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     b.ball->setCcdSweptSphereRadius(s(0.8 * ball.radius_m));
     b.world.addRigidBody(b.ball.get(), kBall, kFloor | kStatic | kRobot);
     b.shapes.push_back(std::move(sphere));
+    for (std::size_t i = 0; i < robots; ++i) robot_states_.push_back(read_robot(i));
 }
 
 Physics::~Physics() {
@@ -159,6 +160,7 @@ void Physics::place_robot(std::size_t i, const Eigen::Vector2d& pos_m, double th
     r.setLinearVelocity(btVector3(0, 0, 0));
     r.setAngularVelocity(btVector3(0, 0, 0));
     r.clearForces();
+    robot_states_[i] = read_robot(i);
 }
 
 void Physics::place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& vel_mps) {
@@ -209,6 +211,7 @@ void Physics::step(double h_s) {
     }
     b.world.stepSimulation(s(h_s), 1, s(h_s));
     apply_ball_floor(h_s);
+    for (std::size_t i = 0; i < robot_states_.size(); ++i) robot_states_[i] = read_robot(i);
 }
 
 void Physics::apply_ball_floor(double h_s) {
@@ -241,7 +244,7 @@ void Physics::apply_ball_floor(double h_s) {
     last_vz_ = v.z();
 }
 
-PlanarState Physics::robot(std::size_t i) const {
+PlanarState Physics::read_robot(std::size_t i) const {
     const btRigidBody& r = *bullet_->robots.at(i);
     const btTransform& tf = r.getWorldTransform();
     btScalar yaw = 0, pitch = 0, roll = 0;

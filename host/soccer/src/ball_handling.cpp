@@ -80,6 +80,7 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
         r.field = shape_of(s.field);
         r.period_s = c.robot.period_s;
         r.method = c.config.intercept_method;
+        r.sample_trajectory = false;  // the skill steers by the command and the meet only
         const motion::InterceptResult meet = motion::intercept(r);
         if (meet.ok) {
             in.target_m = meet.meet;

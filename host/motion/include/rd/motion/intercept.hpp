@@ -38,6 +38,7 @@ struct InterceptRequest {
     FieldShape field;
     double period_s = 1.0 / 60.0;
     Method method = Method::Best;
+    bool sample_trajectory = true;  // false: leave InterceptResult::trajectory empty (only the plan is wanted)
 };
 
 struct InterceptResult {

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "rd/sim/field_config.hpp"
 
@@ -79,7 +80,7 @@ class Physics {
 
     void step(double h_s);
 
-    [[nodiscard]] PlanarState robot(std::size_t i) const;
+    [[nodiscard]] const PlanarState& robot(std::size_t i) const { return robot_states_.at(i); }
     [[nodiscard]] BallState ball() const;
     [[nodiscard]] std::size_t robot_count() const;
     [[nodiscard]] const BallParams& ball_params() const { return ball_params_; }
@@ -90,6 +91,8 @@ class Physics {
    private:
     struct Bullet;
     void apply_ball_floor(double h_s);
+    [[nodiscard]] PlanarState read_robot(std::size_t i) const;
+
 
     FieldConfig field_;
     RobotBody body_;
@@ -99,6 +102,9 @@ class Physics {
     bool first_hop_ = true;
     double last_vz_ = 0.0;
     std::uint64_t hops_ = 0;
+    // Read from Bullet once per step (or placement): the firmware models, the referee and
+    // vision read every robot several times a millisecond, and the Euler angles cost.
+    std::vector<PlanarState> robot_states_;
 };
 
 }  // namespace rd::sim
