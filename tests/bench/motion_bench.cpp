@@ -1,5 +1,7 @@
 // Planner speed: one intercept solve (target <= 20 us) and one route plan among 11 other
-// robots and the ball, over seeded random scenarios. Counters: p50 / p99 / max of single
+// robots and the ball, over seeded random scenarios. The intercept as `rd plan` answers
+// (with the trajectory sampled every period) and as the soccer skill calls it (*Solve: the
+// meet and the command only). Counters: p50 / p99 / max of single
 // calls in this thread's CPU time (a shared machine's preemption left out; the clock read
 // itself, measured first, is subtracted).
 #include <benchmark/benchmark.h>
@@ -55,10 +57,13 @@ void run(benchmark::State& state, F&& call) {
     }
 }
 
-std::vector<rd::motion::InterceptRequest> intercepts(rd::motion::Method method) {
+std::vector<rd::motion::InterceptRequest> intercepts(rd::motion::Method method, bool sample_trajectory = true) {
     Random random(11);
     std::vector<rd::motion::InterceptRequest> out;
-    for (std::size_t i = 0; i < kScenarios; ++i) out.push_back(rd::motion::testing::random_scenario(random, method));
+    for (std::size_t i = 0; i < kScenarios; ++i) {
+        out.push_back(rd::motion::testing::random_scenario(random, method));
+        out.back().sample_trajectory = sample_trajectory;
+    }
     return out;
 }
 
@@ -73,6 +78,12 @@ void BM_InterceptPaper(benchmark::State& state) {
     run(state, [&](std::size_t i) { benchmark::DoNotOptimize(rd::motion::intercept(requests[i])); });
 }
 BENCHMARK(BM_InterceptPaper);
+
+void BM_InterceptBestSolve(benchmark::State& state) {
+    const auto requests = intercepts(rd::motion::Method::Best, false);
+    run(state, [&](std::size_t i) { benchmark::DoNotOptimize(rd::motion::intercept(requests[i])); });
+}
+BENCHMARK(BM_InterceptBestSolve);
 
 struct RouteScene {
     rd::motion::RouteRequest request;

@@ -2,11 +2,14 @@
 // assignment, every robot's skill under the game-state rules, and a route per robot) for
 // 6 of ours against 6 of theirs, over a recorded sequence of a running game (the engine
 // playing on the kinematic test field, their robots chasing the ball) and of a stop.
-// Besides Google Benchmark's mean: the median and p99 of single frames (p50_us, p99_us).
+// Besides Google Benchmark's mean: the median and p99 of single frames, in wall time
+// (p50_us, p99_us) and in this thread's CPU time (cpu_p50_us, cpu_p99_us: a shared
+// machine's preemption left out).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -54,24 +57,38 @@ std::vector<world::Snapshot> record(referee::Phase phase, int frames) {
     return out;
 }
 
+double cpu_us() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
+
+double percentile(std::vector<double>& v, std::size_t per_cent) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, v.size() * per_cent / 100)];
+}
+
 void run(benchmark::State& state, const std::vector<world::Snapshot>& frames) {
     soccer::Engine engine(book(), {});
-    std::vector<double> us;
+    std::vector<double> us, cpu;
     std::size_t next = 0;
     std::size_t commands = 0;
     for (auto _ : state) {
+        const double c0 = cpu_us();
         const auto t0 = std::chrono::steady_clock::now();
         const soccer::Decision d = engine.tick(frames[next]);
         const auto t1 = std::chrono::steady_clock::now();
+        cpu.push_back(cpu_us() - c0);
         benchmark::DoNotOptimize(d);
         commands += d.commands.size();
         us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
         if (++next == frames.size()) next = 0;
     }
-    std::sort(us.begin(), us.end());
     if (!us.empty()) {
-        state.counters["p50_us"] = us[us.size() / 2];
-        state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+        state.counters["p50_us"] = percentile(us, 50);
+        state.counters["p99_us"] = percentile(us, 99);
+        state.counters["cpu_p50_us"] = percentile(cpu, 50);
+        state.counters["cpu_p99_us"] = percentile(cpu, 99);
         state.counters["commands_per_frame"] = static_cast<double>(commands) / static_cast<double>(us.size());
     }
 }

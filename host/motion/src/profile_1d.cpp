@@ -202,18 +202,10 @@ void Profile1D::finish() {
 }
 
 State1D Profile1D::at(double t) const {
-    std::size_t last = count_ - 1;
-    return at(t, last);
-}
-
-State1D Profile1D::at(double t, std::size_t& segment) const {
     if (t <= 0) return start_;
     if (t >= duration_) return {end_.pos + end_.vel * (t - duration_), end_.vel};
-    // The segment holding t: the last one starting at or before it (start times rise).
-    std::size_t i = std::min(segment, count_ - 1);
+    std::size_t i = count_ - 1;
     while (i > 0 && segment_t0_[i] > t) --i;
-    while (i + 1 < count_ && segment_t0_[i + 1] <= t) ++i;
-    segment = i;
     const double dt = t - segment_t0_[i];
     const double a = segments_[i].accel_mps2;
     const State1D& s = segment_start_[i];

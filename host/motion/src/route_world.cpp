@@ -11,20 +11,23 @@ constexpr double kSampleStep_s = 0.04;
 constexpr double kDepthSlack_m = 1e-3;
 constexpr double kCheckHorizon_s = 60;  // motion further ahead is replanned before it matters
 
+// A constraint the robot starts `start_depth` inside is hit where it goes deeper than this.
+double hit_depth(double start_depth) { return std::max(0.0, start_depth) + kDepthSlack_m; }
+
 }  // namespace
 
 RouteWorld::RouteWorld(const RouteRequest& request)
     : r_(request), area_margin_(request.robot_radius_m + request.clearance_m) {
     const auto add = [&](const Obstacle& o) {
         const double radius = o.radius_m + r_.robot_radius_m + r_.clearance_m;
-        discs_.push_back({o.pos, o.vel, radius, radius - (r_.robot.pos - o.pos).norm()});
+        discs_.push_back({o.pos, o.vel, radius, hit_depth(radius - (r_.robot.pos - o.pos).norm())});
     };
     discs_.reserve(request.obstacles.size() + 1);
     for (const Obstacle& o : request.obstacles) add(o);
     if (request.avoid_ball) add(request.ball);
-    start_field_depth_ = field_depth(r_.robot.pos);
-    start_our_depth_ = r_.field.our_defense_depth(r_.robot.pos, area_margin_);
-    start_their_depth_ = r_.field.their_defense_depth(r_.robot.pos, area_margin_);
+    field_hit_depth_ = hit_depth(field_depth(r_.robot.pos));
+    our_hit_depth_ = hit_depth(r_.field.our_defense_depth(r_.robot.pos, area_margin_));
+    their_hit_depth_ = hit_depth(r_.field.their_defense_depth(r_.robot.pos, area_margin_));
 }
 
 Eigen::Vector2d RouteWorld::disc_at(const Disc& d, double t) const {
@@ -37,18 +40,12 @@ double RouteWorld::field_depth(const Eigen::Vector2d& p) const {
 }
 
 bool RouteWorld::hits(const Eigen::Vector2d& p, double t) const {
-    if (field_depth(p) > std::max(0.0, start_field_depth_) + kDepthSlack_m) return true;
-    if (r_.avoid_our_defense &&
-        r_.field.our_defense_depth(p, area_margin_) > std::max(0.0, start_our_depth_) + kDepthSlack_m) {
-        return true;
-    }
-    if (r_.avoid_their_defense &&
-        r_.field.their_defense_depth(p, area_margin_) > std::max(0.0, start_their_depth_) + kDepthSlack_m) {
-        return true;
-    }
+    if (field_depth(p) > field_hit_depth_) return true;
+    if (r_.avoid_our_defense && r_.field.our_defense_depth(p, area_margin_) > our_hit_depth_) return true;
+    if (r_.avoid_their_defense && r_.field.their_defense_depth(p, area_margin_) > their_hit_depth_) return true;
     for (const Disc& d : discs_) {
         const double depth = d.radius - (p - disc_at(d, t)).norm();
-        if (depth > std::max(0.0, d.start_depth) + kDepthSlack_m) return true;
+        if (depth > d.hit_depth) return true;
     }
     return false;
 }
@@ -95,10 +92,7 @@ Eigen::Vector2d RouteWorld::nearest_allowed(const Eigen::Vector2d& goal, double 
 double RouteWorld::first_hit(const Trajectory2D& first, const Trajectory2D* second) const {
     const double t1 = first.duration();
     const double total = std::min(kCheckHorizon_s, t1 + (second ? second->duration() : 0.0));
-    std::array<std::size_t, 2> first_segments{0, 0}, second_segments{0, 0};
-    const auto at = [&](double t) {
-        return (second && t > t1) ? second->at(t - t1, second_segments).pos : first.at(t, first_segments).pos;
-    };
+    const auto at = [&](double t) { return (second && t > t1) ? second->at(t - t1).pos : first.at(t).pos; };
     for (double t = kSampleStep_s; t < total + kSampleStep_s; t += kSampleStep_s) {
         const double tt = std::min(t, total);
         if (hits(at(tt), tt)) return tt;

@@ -32,7 +32,7 @@ class RouteWorld {
     struct Disc {
         Eigen::Vector2d pos, vel;
         double radius;  // inflated by the robot radius and the clearance
-        double start_depth;
+        double hit_depth;  // deeper than this is a hit (it may start inside)
     };
     [[nodiscard]] Eigen::Vector2d disc_at(const Disc& d, double t) const;
     [[nodiscard]] double field_depth(const Eigen::Vector2d& p) const;
@@ -41,7 +41,7 @@ class RouteWorld {
     const RouteRequest& r_;
     std::vector<Disc> discs_;
     double area_margin_;
-    double start_field_depth_, start_our_depth_, start_their_depth_;
+    double field_hit_depth_, our_hit_depth_, their_hit_depth_;
 };
 
 }  // namespace rd::motion

@@ -191,12 +191,6 @@ State2D Trajectory2D::at(double t) const {
     return {origin_ + along_ * a.pos + left * b.pos, along_ * a.vel + left * b.vel};
 }
 
-State2D Trajectory2D::at(double t, std::array<std::size_t, 2>& segments) const {
-    const Eigen::Vector2d left(-along_.y(), along_.x());
-    const State1D a = first_.at(t, segments[0]), b = second_.at(t, segments[1]);
-    return {origin_ + along_ * a.pos + left * b.pos, along_ * a.vel + left * b.vel};
-}
-
 Eigen::Vector2d Trajectory2D::accel_at(double t) const {
     const Eigen::Vector2d left(-along_.y(), along_.x());
     return along_ * first_.accel_at(t) + left * second_.accel_at(t);
@@ -208,9 +202,8 @@ namespace rd::motion {
 
 std::vector<std::array<double, 5>> sample_every(const Trajectory2D& trajectory, double T, double period_s) {
     std::vector<std::array<double, 5>> out;
-    std::array<std::size_t, 2> segments{0, 0};
     const auto push = [&](double t) {
-        const State2D s = trajectory.at(t, segments);
+        const State2D s = trajectory.at(t);
         out.push_back({t, s.pos.x(), s.pos.y(), s.vel.x(), s.vel.y()});
     };
     const auto steps = static_cast<std::size_t>(std::max(0.0, std::ceil(T / period_s - 1e-9)));

@@ -34,6 +34,7 @@ std::optional<Opening> widest_opening(const Eigen::Vector2d& from, const Eigen::
     const double from_side = (from - post_a).dot(normal);
     if (std::abs(from_side) < 1e-6) return std::nullopt;  // on the goal line: no view of the mouth
     std::vector<std::pair<double, double>> shadows;
+    shadows.reserve(blockers.size());
     for (const Circle& c : blockers) {
         const Eigen::Vector2d rel = c.centre - from;
         const double dist = rel.norm();

@@ -224,6 +224,29 @@ TEST(InterceptBest, OffsetShrinksAsTheRobotGetsClose) {
     DOUBLES_EQUAL(0.09, rd::motion::intercept(r).offset_used_m, 1e-12);
 }
 
+// The soccer skill asks for no sampled trajectory: the same solve, the same command, for
+// both methods, over the benchmark's random scenarios.
+TEST(InterceptBest, UnsampledSolveIsTheSameSolve) {
+    for (const Method method : {Method::Best, Method::Paper}) {
+        rd::motion::testing::Random random(11);
+        for (int i = 0; i < 200; ++i) {
+            InterceptRequest r = rd::motion::testing::random_scenario(random, method);
+            const InterceptResult sampled = rd::motion::intercept(r);
+            r.sample_trajectory = false;
+            const InterceptResult bare = rd::motion::intercept(r);
+            CHECK_EQUAL(sampled.ok, bare.ok);
+            CHECK(bare.trajectory.empty());
+            if (!sampled.ok) continue;
+            CHECK_FALSE(sampled.trajectory.empty());
+            CHECK_EQUAL(sampled.T, bare.T);
+            CHECK(sampled.meet == bare.meet);
+            CHECK(sampled.meet_vel == bare.meet_vel);
+            CHECK(sampled.command == bare.command);
+            CHECK_EQUAL(sampled.intercepted, bare.intercepted);
+        }
+    }
+}
+
 TEST(InterceptBest, RefusesBadInput) {
     InterceptRequest r = base_request();
     r.limits.v_max_mps = 0;

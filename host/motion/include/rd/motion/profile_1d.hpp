@@ -36,9 +36,6 @@ class Profile1D {
     [[nodiscard]] double duration() const { return duration_; }
     // t < 0 gives the start state; after the end the end state moves on at the end velocity.
     [[nodiscard]] State1D at(double t) const;
-    // The same as at(t), for times that mostly grow from call to call (sampling a plan):
-    // the segment search starts from `segment` (updated), not from the end.
-    [[nodiscard]] State1D at(double t, std::size_t& segment) const;
     [[nodiscard]] double accel_at(double t) const;
     [[nodiscard]] State1D start() const { return start_; }
     [[nodiscard]] State1D end() const { return end_; }

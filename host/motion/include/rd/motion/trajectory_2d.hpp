@@ -43,9 +43,6 @@ class Trajectory2D {
     [[nodiscard]] double duration() const { return duration_; }
     // After the end the end state moves on at the end velocity.
     [[nodiscard]] State2D at(double t) const;
-    // The same as at(t), cheaper for growing times: each axis' segment search starts from
-    // `segments` (updated; start from {0, 0}).
-    [[nodiscard]] State2D at(double t, std::array<std::size_t, 2>& segments) const;
     [[nodiscard]] Eigen::Vector2d accel_at(double t) const;
     // Both axes end within a microsecond of each other (false only when the end velocity
     // leaves no split of the limits that lets the slower axis catch up).

@@ -86,6 +86,7 @@ class SimWorld {
     std::array<std::vector<simboard::SimRobot*>, 2> robots_;
     std::array<std::vector<simboard::BodyVelocity>, 2> bodies_;
     std::vector<std::uint8_t> holding_;
+    std::vector<Eigen::Vector2d> heading_;  // (cos, sin) of each body's heading, from sense() for act()
     std::vector<KickRecord> kicks_;
     std::int64_t now_ns_ = 0;
 };
