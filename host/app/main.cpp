@@ -95,7 +95,9 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     perceive->add_option("--radio", live.radio,
                          "Send the command batches to the robots and take their telemetry: tty:PATH[?baud=N], "
-                         "usb:VID:PID[:SERIAL], udp:HOST:PORT, sim:ID[,ID...] (as rd bench; default: in process)");
+                         "usb:VID:PID[:SERIAL], udp:HOST:PORT, sim:ID[,ID...] (as rd bench; default: in process); or "
+                         "another simulator's robots: grsim:[HOST[:PORT]][?team=yellow|blue] (grSim commands, "
+                         "default 127.0.0.1:20011), simctl:[HOST[:PORT]] (SSL simulation protocol, 10301/10302)");
     add_team(perceive, live.team);
     add_soccer(perceive, live.soccer);
     add_view(perceive, live.view);

@@ -333,7 +333,14 @@ int run_perceive(const PerceiveOptions& options, config::HostConfig host) {
     // batches stay in process (the newest few are kept).
     std::optional<radio::LoopRadio> link;
     if (!options.radio.empty()) {
-        auto opened = radio::open_radio(options.radio);
+        auto uri = radio::parse_radio_uri(options.radio);
+        if (!uri) {
+            fmt::print(stderr, "rd perceive: {}\n", uri.message());
+            return 1;
+        }
+        // Another simulator's robots play our colour unless the URI says otherwise.
+        if (!uri.value().yellow) uri.value().yellow = host.team.color == vision::TeamColor::Yellow;
+        auto opened = radio::open_radio(uri.value());
         if (!opened) {
             fmt::print(stderr, "rd perceive: {}\n", opened.message());
             return 1;

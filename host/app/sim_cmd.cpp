@@ -71,8 +71,10 @@ CLI::App* add_sim_command(CLI::App& app, SimOptions& o) {
     c->add_option("--speed", o.speed, "Simulated seconds per wall second (0: as fast as possible)")
         ->check(CLI::NonNegativeNumber);
     c->add_option("--seed", o.seed, "Seed of every random thing in the match (same seed, same match)");
-    c->add_option("--opponent", o.opponent, "playbook (our play book on the other side) or scripted (chase and shoot)")
-        ->check(CLI::IsMember({"playbook", "scripted"}));
+    c->add_option("--opponent", o.opponent,
+                  "playbook (our play book on the other side), scripted (chase and shoot) or external (another "
+                  "team's software, through the control ports)")
+        ->check(CLI::IsMember({"playbook", "scripted", "external"}));
     c->add_option("--team", o.team, "Our colour (default [team] color)")->check(CLI::IsMember({"yellow", "blue"}));
     c->add_option("--json", o.json, "Write the result as JSON to this file");
     c->add_option("--record", o.record, "Write our team's SSL log (what rd replay reads; gzip if .gz)");
@@ -95,6 +97,12 @@ CLI::App* add_sim_command(CLI::App& app, SimOptions& o) {
     c->add_option("--progress-every", o.progress_every_s, "Simulated seconds between progress lines")
         ->check(CLI::PositiveNumber);
     c->add_flag("--quiet", o.quiet, "No progress lines");
+    c->add_flag("--control-ports", o.control_ports,
+                "Listen for grSim commands and the SSL simulation protocol (on with --opponent external)");
+    c->add_option("--grsim-port", o.grsim_port, "grSim commands and replacement (UDP; 0: any free port)");
+    c->add_option("--control-port", o.control_port, "Simulation protocol's SimulatorCommand (UDP; 0: any free)");
+    c->add_option("--blue-control-port", o.blue_control_port, "Simulation protocol's RobotControl for blue (UDP)");
+    c->add_option("--yellow-control-port", o.yellow_control_port, "... for yellow (UDP)");
     return c;
 }
 
@@ -121,9 +129,20 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
     mc.game.names[static_cast<std::size_t>(ours)] = "RoboDragons";
     mc.game.names[static_cast<std::size_t>(theirs)] = o.opponent == "playbook" ? "RoboDragons (mirror)" : "scripted";
     mc.duration_s = o.duration_s;
-    mc.speed = o.speed ? *o.speed : (o.headless ? 0.0 : 1.0);
+    const bool external = o.opponent == "external";
+    // Another team's software lives in real time: paced, and on the league's simulation addresses.
+    mc.speed = o.speed ? *o.speed : (o.headless && !external ? 0.0 : 1.0);
     mc.publish_vision = o.publish_vision;
     mc.publish_referee = o.publish_referee;
+    if (external) {
+        mc.external[static_cast<std::size_t>(theirs)] = true;
+        if (mc.publish_vision.empty()) mc.publish_vision.push_back("224.5.23.2:10020");
+        if (mc.publish_referee.empty()) mc.publish_referee.push_back("224.5.23.1:11003");
+        mc.game.names[static_cast<std::size_t>(theirs)] = "external";
+    }
+    if (external || o.control_ports)
+        mc.control_ports = sim::ControlPortsConfig{"0.0.0.0", o.grsim_port, o.control_port, o.blue_control_port,
+                                                   o.yellow_control_port};
     mc.progress_every_s = o.progress_every_s;
     for (const auto& text : o.cut_links) {
         const auto c = parse_cut(text, ours);
@@ -166,6 +185,7 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         s.host.team.our_goal_on_positive_x = team == TeamColor::Yellow;
         s.host.radio.team_id = mc.world.radio_team_id[static_cast<std::size_t>(team)];
         std::string error;
+        if (team != ours && external) continue;
         if (team == ours || o.opponent == "playbook") {
             s.controller = make_controller("engine", s.host, error, team == ours ? &handles : nullptr);
         } else {
@@ -201,8 +221,19 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
                      view::ViewTargets{&match.value()->pipeline(ours), handles.engine, nullptr, handles.plays}, store);
         link_hooks = link->hooks();
     }
+    sim::ControlPorts* ports = match.value()->control_ports();
+    if (ports) {
+        using P = sim::ControlPort;
+        fmt::print(stderr,
+                   "rd sim: listening on UDP {} (grSim), {} (simulator control), {} (blue robot control), {} (yellow)"
+                   "{}\n",
+                   ports->port(P::Grsim), ports->port(P::Simulator), ports->port(P::Blue), ports->port(P::Yellow),
+                   external ? fmt::format("; {} is external", color_name(theirs)) : "");
+    }
     auto progress = [&](const sim::Progress& p) {
         if (o.quiet) return;
+        if (ports)
+            if (const auto notice = ports->take_notice()) fmt::print(stderr, "control ports: {}\n", *notice);
         fmt::print(stderr, "t {:7.1f} s  yellow {} : {} blue  {} / {}  {:.1f}x real time\n", p.t_s, p.yellow, p.blue,
                    referee::name(p.stage), referee::name(p.command), p.wall_s > 0.0 ? p.t_s / p.wall_s : 0.0);
     };
@@ -232,6 +263,13 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         "{:.1f} ms (p95 {:.1f}); host compute {:.0f} us per frame (both teams, wall)\n",
         l.samples, l.mean.capture_to_host_ms, l.mean.host_to_robot_ms, l.mean.to_wheels_ms, l.to_wheels_p95_ms,
         l.host_wall_us_per_frame);
+    if (ports) {
+        fmt::print(
+            "control ports: {} grSim packets, {} robot controls, {} simulator commands, {} malformed; {} robot "
+            "commands, {} teleports, {} refused\n",
+            r.control.grsim_packets, r.control.robot_controls, r.control.simulator_commands, r.control.malformed,
+            r.remote.commands, r.remote.teleports, r.remote.refused);
+    }
     for (const auto& c : r.cuts) {
         fmt::print("link cut: robot {} at {:.2f} s ({:.2f} m/s): failsafe after {} ({:.2f} m/s), stopped after {}\n",
                    c.cut.robot_id, c.cut.at_s, c.speed_at_cut_mps,

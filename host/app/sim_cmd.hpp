@@ -35,6 +35,12 @@ struct SimOptions {
     std::vector<std::string> cut_links;  // ID@SECONDS, our team
     double progress_every_s = 10.0;
     bool quiet = false;
+    // Other teams' software: the control ports (grSim 20011, simulation protocol 10300-10302).
+    bool control_ports = false;  // on by itself with --opponent external
+    std::uint16_t grsim_port = 20011;
+    std::uint16_t control_port = 10300;
+    std::uint16_t blue_control_port = 10301;
+    std::uint16_t yellow_control_port = 10302;
     ViewFlags view;  // without --headless the view is on; --view-address HOST:PORT
 };
 

@@ -11,7 +11,15 @@ set(_protos
     ssl_vision_wrapper_legacy.proto
     ssl_gc_common.proto
     ssl_gc_game_event.proto
-    ssl_gc_referee.proto)
+    ssl_gc_referee.proto
+    grsim_commands.proto
+    grsim_replacement.proto
+    grsim_packet.proto
+    ssl_simulation_error.proto
+    ssl_simulation_config.proto
+    ssl_simulation_control.proto
+    ssl_simulation_robot_control.proto
+    ssl_simulation_robot_feedback.proto)
 
 set(_gen "${CMAKE_CURRENT_BINARY_DIR}/gen")
 file(MAKE_DIRECTORY "${_gen}/rd/proto")

@@ -20,8 +20,13 @@ find_package(Threads REQUIRED)
 target_link_libraries(rd_radio PUBLIC rd_codec rd_result Threads::Threads PRIVATE PkgConfig::LIBUSB fmt::fmt)
 rd_target_defaults(rd_radio)
 
+# Another simulator's robots (grSim, the SSL simulation protocol) as the radio.
+add_library(rd_radio_simulators STATIC src/simulator_commands.cpp src/simulator_radio.cpp)
+target_link_libraries(rd_radio_simulators PUBLIC rd_radio PRIVATE rd_proto)
+rd_target_defaults(rd_radio_simulators)
+
 add_library(rd_radio_open STATIC src/open.cpp)
-target_link_libraries(rd_radio_open PUBLIC rd_radio rd_robot_desk)
+target_link_libraries(rd_radio_open PUBLIC rd_radio rd_radio_simulators rd_robot_desk)
 rd_target_defaults(rd_radio_open)
 
 # The radio in the live host loop (a CommandSink, the robots' telemetry as packets).

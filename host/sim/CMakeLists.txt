@@ -8,14 +8,26 @@ target_include_directories(rd_sim_physics PUBLIC include)
 target_link_libraries(rd_sim_physics PUBLIC rd_board_sim rd_vision Eigen3::Eigen PRIVATE PkgConfig::BULLET)
 rd_target_defaults(rd_sim_physics)
 
+# Other teams' software on the simulator: the grSim and SSL simulation protocols' decoders,
+# their effect on the robots, and the UDP ports they come in on.
+add_library(rd_sim_remote STATIC
+    src/control_ports.cpp
+    src/grsim_decoder.cpp
+    src/remote_driver.cpp
+    src/sim_protocol.cpp
+    src/udp_endpoint.cpp
+    src/udp_sender.cpp)
+target_include_directories(rd_sim_remote PUBLIC include)
+target_link_libraries(rd_sim_remote PUBLIC rd_sim_physics rd_codec rd_result PRIVATE rd_proto)
+rd_target_defaults(rd_sim_remote)
+
 add_library(rd_sim STATIC
     src/game_controller.cpp
     src/match.cpp
     src/match_stats.cpp
     src/scripted_opponent.cpp
     src/team_host.cpp
-    src/udp_sender.cpp
     src/vision_emitter.cpp)
 target_include_directories(rd_sim PUBLIC include)
-target_link_libraries(rd_sim PUBLIC rd_sim_physics rd_loop rd_radio rd_referee rd_vision rd_soccer_decision rd_config)
+target_link_libraries(rd_sim PUBLIC rd_sim_physics rd_sim_remote rd_loop rd_radio rd_referee rd_vision rd_soccer_decision rd_config)
 rd_target_defaults(rd_sim)

@@ -79,3 +79,7 @@ file(COPY ${PROJECT_SOURCE_DIR}/tests/data/fuzz/log_seek_wrapping_index_offset.b
 rd_add_fuzzer(fuzz_view_request view_request_fuzz.cpp LIBS rd_view MAX_LEN 1024 RUNS 100000)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_view_request.corpus/seed_settings.json
      "{\"team_color\": \"blue\", \"max_robots\": 3, \"play_lock\": \"defend\", \"playback\": \"step\", \"seek_s\": 2.5}")
+
+# What other teams' software sends the simulator's control ports (grSim, the SSL simulation protocol).
+rd_add_fuzzer(fuzz_grsim_packet grsim_packet_fuzz.cpp LIBS rd_sim_remote MAX_LEN 1024 RUNS 200000)
+rd_add_fuzzer(fuzz_sim_protocol sim_protocol_fuzz.cpp LIBS rd_sim_remote rd_proto MAX_LEN 1024 RUNS 200000)

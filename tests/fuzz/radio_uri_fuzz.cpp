@@ -1,5 +1,5 @@
 // The --radio URI parser over arbitrary text: never crashes; what it accepts is
-// consistent (ids in range and unique, ports non-zero, baud in range), and what it
+// consistent (ids in range and unique, ports non-zero, baud and chip angle in range), and what it
 // refuses says why in a message naming the URI.
 #include <cstdlib>
 #include <string_view>
@@ -31,6 +31,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             break;
         case rd::radio::UriKind::Usb:
             if (u.serial && u.serial->empty()) std::abort();
+            break;
+        case rd::radio::UriKind::Grsim:
+            if (u.port == 0) std::abort();
+            [[fallthrough]];
+        case rd::radio::UriKind::SimControl:
+            if (u.host.empty() || !(u.chip_angle_deg > 0.0 && u.chip_angle_deg < 90.0)) std::abort();
             break;
     }
     return 0;

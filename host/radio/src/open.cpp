@@ -1,6 +1,7 @@
 #include "rd/radio/open.hpp"
 
 #include "rd/radio/cable_radio.hpp"
+#include "rd/radio/simulator_radio.hpp"
 #include "rd/radio/usb.hpp"
 #include "rd/robot/sim_port.hpp"
 
@@ -21,6 +22,19 @@ Result<std::unique_ptr<Radio>, PortError> open_radio(const RadioUri& uri) {
             o.open = {uri.interface, uri.detach};
             port = open_usb(std::shared_ptr<UsbBackend>(make_libusb_backend()), o);
             break;
+        }
+        case UriKind::Grsim:
+        case UriKind::SimControl: {
+            if (!uri.yellow)
+                return fail(PortError::Unsupported, "--radio " + uri.text + ": which team? add ?team=yellow or blue");
+            const std::uint16_t p = uri.port != 0 ? uri.port : (*uri.yellow ? 10302 : 10301);
+            auto udp = open_udp(uri.host, p);
+            if (!udp) return fail(udp.error(), udp.message());
+            SimulatorRadioConfig c;
+            c.protocol = uri.kind == UriKind::Grsim ? SimulatorProtocol::Grsim : SimulatorProtocol::SimulationProtocol;
+            c.yellow = *uri.yellow;
+            c.chip_angle_deg = uri.chip_angle_deg;
+            return std::unique_ptr<Radio>(std::make_unique<SimulatorRadio>(std::move(udp.value()), c));
         }
         case UriKind::Sim: {
             robot::DeskOptions d;

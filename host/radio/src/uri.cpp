@@ -76,8 +76,19 @@ Result<RadioUri, UriError> parse_radio_uri(std::string_view text) {
                 if (seen == n) return bad(text, "robot " + std::to_string(n) + " twice");
             u.sim_ids.push_back(n);
         }
+    } else if (kind == "grsim" || kind == "simctl") {
+        u.kind = kind == "grsim" ? UriKind::Grsim : UriKind::SimControl;
+        u.host = "127.0.0.1";
+        if (!rest.empty()) {
+            const auto at = rest.rfind(':');
+            u.host = std::string(rest.substr(0, at));
+            if (at != std::string_view::npos && (!number(rest.substr(at + 1), u.port) || u.port == 0))
+                return bad(text, "expected " + std::string(kind) + ":HOST[:PORT] with a port 1..65535");
+            if (u.host.empty()) return bad(text, "empty host");
+        }
+        if (u.kind == UriKind::Grsim && u.port == 0) u.port = 20011;
     } else {
-        return bad(text, "unknown kind '" + std::string(kind) + "' (tty, pty, usb, udp, sim)");
+        return bad(text, "unknown kind '" + std::string(kind) + "' (tty, pty, usb, udp, sim, grsim, simctl)");
     }
     if (query.empty()) return u;
     for (const auto option : split(query, '&')) {
@@ -86,7 +97,16 @@ Result<RadioUri, UriError> parse_radio_uri(std::string_view text) {
         const std::string_view value = eq == std::string_view::npos ? std::string_view() : option.substr(eq + 1);
         const auto need = [](bool ok, const char* what) { return ok ? std::string() : std::string(what); };
         std::string problem;
-        if (key == "baud") {
+        const bool simulator = u.kind == UriKind::Grsim || u.kind == UriKind::SimControl;
+        if (simulator && key == "team") {
+            problem = need(value == "yellow" || value == "blue", "team is yellow or blue");
+            u.yellow = value == "yellow";
+        } else if (simulator && key == "chip-angle") {
+            problem = need(decimal(value, u.chip_angle_deg) && u.chip_angle_deg > 0.0 && u.chip_angle_deg < 90.0,
+                           "chip-angle is between 0 and 90 degrees");
+        } else if (simulator) {
+            problem = "unknown option '" + std::string(key) + "' (team, chip-angle)";
+        } else if (key == "baud") {
             problem = need(number(value, u.baud) && u.baud >= 300 && u.baud <= 4000000, "baud is 300..4000000");
         } else if (key == "cable") {
             problem = need(value == "1" || value == "0", "cable is 0 or 1");

@@ -38,7 +38,9 @@ Result<std::unique_ptr<Match>, MatchError> Match::create(const MatchConfig& conf
     m->gc_ = std::make_unique<GameController>(config.world.field, config.game, kEpoch_s);
     m->stats_ = std::make_unique<MatchStats>(config.world.field);
     Match* self = m.get();
+    if (config.external[at(latency_team)]) return fail(MatchError::Setup, "the latency team is played by rd");
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+        if (config.external[at(team)]) continue;
         TeamSetup& s = setups[at(team)];
         s.color = team;
         if (team == latency_team) {
@@ -80,6 +82,12 @@ Result<std::unique_ptr<Match>, MatchError> Match::create(const MatchConfig& conf
         r.cut = c;
         m->cuts_.push_back(r);
     }
+    m->remote_ = std::make_unique<RemoteDriver>(*m->world_, config.external);
+    if (config.control_ports) {
+        auto p = ControlPorts::open(*config.control_ports, *m->remote_);
+        if (!p) return fail(MatchError::Setup, "control ports: " + p.message());
+        m->ports_ = std::move(p.value());
+    }
     m->link_state_.assign(2 * config.world.field.robots_per_team, 0);
     m->place_start();
     m->world_->physics().place_ball({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
@@ -119,8 +127,10 @@ Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
     auto send_all = [&](const OutgoingPacket& p, std::array<std::vector<UdpSender>, 2>& to,
                         std::vector<UdpSender>& publish) -> Result<Ok, MatchError> {
         for (std::size_t t = 0; t < 2; ++t) {
-            if (auto s = to[t].front().send(p.bytes); !s) return fail(MatchError::Run, s.message());
-            ++count[t];
+            for (UdpSender& u : to[t]) {
+                if (auto s = u.send(p.bytes); !s) return fail(MatchError::Run, s.message());
+                ++count[t];
+            }
         }
         for (UdpSender& u : publish) (void)u.send(p.bytes);  // nobody listening is no error
         return Ok{};
@@ -137,7 +147,8 @@ Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
     if (count[0] + count[1] == 0) return Ok{};
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t t = 0; t < 2; ++t)
-        if (auto r = teams_[t]->receive(count[t]); !r) return fail(MatchError::Run, r.message());
+        if (teams_[t])
+            if (auto r = teams_[t]->receive(count[t]); !r) return fail(MatchError::Run, r.message());
     host_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (due > 0) ++frames_;
     return Ok{};
@@ -165,10 +176,22 @@ void Match::watch_latency(std::int64_t now_ns) {
     }
 }
 
+void Match::serve_remote() {
+    if (ports_) ports_->poll();
+    // The telemetry an external team's robots send reaches its host modem; nobody reads it there.
+    for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+        if (!config_.external[at(team)]) continue;
+        drain_.resize(256);
+        while (world_->host_port(team).dte_read(drain_, static_cast<simboard::Nanos>(world_->now_ns())) > 0) {}
+    }
+}
+
 Result<MatchResult, MatchError> Match::run(const std::function<void(const Progress&)>& progress) {
     const auto wall_start = std::chrono::steady_clock::now();
     const auto end_ns = static_cast<std::int64_t>(std::llround(config_.duration_s * 1e9)) + 2'000'000'000;
     double next_progress_s = config_.progress_every_s;
+    auto pace_wall = wall_start;
+    double pace_sim_s = 0.0;
     std::vector<std::uint8_t> cut_done(cuts_.size(), 0);
     while (!gc_->finished() && world_->now_ns() < end_ns) {
         world_->step_ms();
@@ -192,7 +215,9 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
         if (vision_->due(now)) vision_->capture(now, ball, robots, vision_pending_);
         if (auto d = deliver(now); !d) return fail(MatchError::Run, d.message());
         for (auto& team : teams_)
-            if (auto r = team->poll_radio(clock_.now_ns()); !r) return fail(MatchError::Run, r.message());
+            if (team)
+                if (auto r = team->poll_radio(clock_.now_ns()); !r) return fail(MatchError::Run, r.message());
+        serve_remote();
         // Link cuts and the failsafe.
         for (std::size_t i = 0; i < cuts_.size(); ++i) {
             CutResult& c = cuts_[i];
@@ -233,16 +258,28 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
             progress({t_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
                       m.yellow.score, m.blue.score, m.stage, m.command});
         }
+        if (ports_) {
+            if (const auto speed = ports_->take_speed()) {  // paced from here on at the new speed
+                config_.speed = *speed;
+                pace_wall = std::chrono::steady_clock::now();
+                pace_sim_s = t_s;
+            }
+        }
         if (config_.speed > 0.0 && now % (10 * kMsNs) == 0)
-            std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(t_s / config_.speed));
+            std::this_thread::sleep_until(pace_wall +
+                                          std::chrono::duration<double>((t_s - pace_sim_s) / config_.speed));
     }
-    for (auto& team : teams_) team->finish();
+    for (auto& team : teams_)
+        if (team) team->finish();
     MatchResult out;
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
         out.teams[at(team)] = stats_->result(team, *gc_);
+        if (!teams_[at(team)]) continue;
         out.command_digest[at(team)] = teams_[at(team)]->loop_stats().command_digest;
         out.snapshots[at(team)] = teams_[at(team)]->loop_stats().snapshots;
     }
+    if (ports_) out.control = ports_->stats();
+    out.remote = remote_->stats();
     out.simulated_s = static_cast<double>(world_->now_ns()) * 1e-9;
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     out.cuts = cuts_;

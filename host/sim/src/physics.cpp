@@ -161,7 +161,14 @@ void Physics::place_robot(std::size_t i, const Eigen::Vector2d& pos_m, double th
     r.clearForces();
 }
 
-void Physics::place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& vel_mps) {
+void Physics::set_robot_velocity(std::size_t i, const Eigen::Vector2d& vel_mps, double omega_radps) {
+    btRigidBody& r = *bullet_->robots.at(i);
+    r.setLinearVelocity(btVector3(s(vel_mps.x()), s(vel_mps.y()), 0));
+    r.setAngularVelocity(btVector3(0, 0, s(omega_radps)));
+    r.activate(true);
+}
+
+void Physics::place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& vel_mps, bool rolling) {
     btRigidBody& ball = *bullet_->ball;
     const double z = std::max(pos_m.z(), ball_params_.radius_m);
     btTransform tf(btQuaternion::getIdentity(), btVector3(s(pos_m.x()), s(pos_m.y()), s(z)));
@@ -169,6 +176,7 @@ void Physics::place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& ve
     ball.getMotionState()->setWorldTransform(tf);
     ball.clearForces();
     kick_ball(vel_mps);
+    if (rolling) switch_speed_mps_ = vel_mps.head<2>().norm();
 }
 
 void Physics::kick_ball(const Eigen::Vector3d& vel_mps) {

@@ -31,6 +31,31 @@ TEST(RadioUri, EveryKind) {
     DOUBLES_EQUAL(0.5, s.value().sim_speed, 0.0);
 }
 
+TEST(RadioUri, OtherSimulators) {
+    auto g = parse_radio_uri("grsim:");
+    CHECK(g.ok());
+    CHECK(g.value().kind == UriKind::Grsim);
+    STRCMP_EQUAL("127.0.0.1", g.value().host.c_str());
+    LONGS_EQUAL(20011, g.value().port);
+    CHECK_FALSE(g.value().yellow.has_value());  // rd perceive fills in [team] color
+    auto y = parse_radio_uri("grsim:10.0.0.5:20012?team=yellow&chip-angle=45");
+    STRCMP_EQUAL("10.0.0.5", y.value().host.c_str());
+    LONGS_EQUAL(20012, y.value().port);
+    CHECK_TRUE(*y.value().yellow);
+    DOUBLES_EQUAL(45.0, y.value().chip_angle_deg, 0.0);
+    auto s = parse_radio_uri("simctl:sim-host?team=blue");
+    CHECK(s.value().kind == UriKind::SimControl);
+    STRCMP_EQUAL("sim-host", s.value().host.c_str());
+    LONGS_EQUAL(0, s.value().port);  // 10301 for blue when opened
+    CHECK_FALSE(*s.value().yellow);
+    DOUBLES_EQUAL(rd::radio::kDefaultChipAngle_deg, s.value().chip_angle_deg, 0.0);
+    const auto message = [](const char* text) { return parse_radio_uri(text).message(); };
+    CHECK(message("grsim:?team=green").find("yellow or blue") != std::string::npos);
+    CHECK(message("grsim:host:0").find("port 1..65535") != std::string::npos);
+    CHECK(message("simctl:?chip-angle=90").find("between 0 and 90") != std::string::npos);
+    CHECK(message("grsim:?baud=9600").find("unknown option 'baud'") != std::string::npos);
+}
+
 TEST(RadioUri, MistakesAreNamed) {
     const auto message = [](const char* text) { return parse_radio_uri(text).message(); };
     CHECK(message("/dev/ttyUSB0").find("expected KIND:WHERE") != std::string::npos);

@@ -1,10 +1,12 @@
 # The built-in simulator: its physics, vision, game controller (CppUTest), and rd sim end
 # to end (short seeded matches: legal play, an interception and a shot, a cut radio link,
 # the same JSON twice, the recording replayed).
-add_executable(sim_tests physics_test.cpp vision_emitter_test.cpp game_controller_test.cpp match_stats_test.cpp)
-target_link_libraries(sim_tests PRIVATE rd_sim rd_perception_test_main rd_cpputest)
+add_executable(sim_tests physics_test.cpp vision_emitter_test.cpp game_controller_test.cpp match_stats_test.cpp
+                         remote_decoders_test.cpp control_ports_test.cpp)
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/host/support)
+target_link_libraries(sim_tests PRIVATE rd_sim rd_radio_open rd_perception_test_main rd_cpputest)
 rd_target_defaults(sim_tests)
-rd_add_cpputest(sim_tests GROUPS Physics VisionEmitter GameController MatchStats)
+rd_add_cpputest(sim_tests GROUPS Physics VisionEmitter GameController MatchStats RemoteDecoders ControlPorts)
 
 rd_add_test(rd-sim-e2e
     COMMAND ${CMAKE_COMMAND} -DRD=$<TARGET_FILE:rd> -DWORK=${CMAKE_CURRENT_BINARY_DIR}

@@ -1,8 +1,12 @@
 // Runner for the host perception suites. Protobuf builds its descriptor tables lazily
 // on first use and keeps them for the process lifetime; CppUTest's per-test leak check
 // would report that as a leak in whichever test parsed first. So: build them here.
+#include "grsim_packet.pb.h"
 #include "ssl_gc_game_event.pb.h"
 #include "ssl_gc_referee.pb.h"
+#include "ssl_simulation_control.pb.h"
+#include "ssl_simulation_robot_control.pb.h"
+#include "ssl_simulation_robot_feedback.pb.h"
 #include "ssl_vision_wrapper.pb.h"
 #include "ssl_vision_wrapper_legacy.pb.h"
 
@@ -24,6 +28,12 @@ int main(int argc, char** argv) {
     warm_up<rd::proto::SSL_WrapperPacket>();
     warm_up<rd::proto::legacy::SSL_WrapperPacket>();
     warm_up<rd::proto::Referee>();
+    // The simulator's control ports (grSim, the SSL simulation protocol).
+    warm_up<rd::proto::grSim_Packet>();
+    warm_up<rd::proto::RobotControl>();
+    warm_up<rd::proto::RobotControlResponse>();
+    warm_up<rd::proto::SimulatorCommand>();
+    warm_up<rd::proto::SimulatorResponse>();
     // The game-event decoder reads every event message through reflection, whose
     // tables are lazy too: touch each one (and the Vector2 inside) once.
     const auto* oneof = rd::proto::GameEvent::descriptor()->FindOneofByName("event");

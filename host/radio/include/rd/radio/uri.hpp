@@ -8,6 +8,16 @@
 //   udp:HOST:PORT                     rd robot --udp's port
 //   sim:ID[,ID...][?team=N&speed=X&seed=N]
 //                                     simulated robots in this process (rd robot's desk)
+//   grsim:[HOST[:PORT]][?team=yellow|blue&chip-angle=DEG]
+//                                     another simulator's robots by grSim's command
+//                                     protocol (default 127.0.0.1:20011)
+//   simctl:[HOST[:PORT]][?team=yellow|blue&chip-angle=DEG]
+//                                     ... by the SSL simulation protocol's robot control
+//                                     (default 127.0.0.1, port 10301 blue / 10302 yellow)
+//
+// grsim and simctl: team is the colour the robots play (rd perceive fills in [team]
+// color when it is not given); chip-angle is the launch angle a chip is sent at
+// (default 63.4 deg, our robots' chip). The options below do not apply to them.
 //
 // Options every kind takes: baud (the modem's serial speed, 8N1; default 115200),
 // cable=1 (the port is wired to one robot's UART, not to a modem: the host plays the
@@ -24,7 +34,9 @@
 
 namespace rd::radio {
 
-enum class UriKind : std::uint8_t { Tty, Usb, Udp, Sim };
+enum class UriKind : std::uint8_t { Tty, Usb, Udp, Sim, Grsim, SimControl };
+
+inline constexpr double kDefaultChipAngle_deg = 63.43494882;  // atan(2): 1 m high over 2 m
 
 struct RadioUri {
     UriKind kind = UriKind::Tty;
@@ -46,6 +58,9 @@ struct RadioUri {
     int sim_team = 0;
     double sim_speed = 1.0;
     std::uint64_t sim_seed = 1;
+    // grsim, simctl (host and port above)
+    std::optional<bool> yellow;
+    double chip_angle_deg = kDefaultChipAngle_deg;
     // every kind
     std::uint32_t baud = 115200;
     bool cable = false;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "rd/sim/control_ports.hpp"
 #include "rd/sim/match_stats.hpp"
 #include "rd/sim/team_host.hpp"
 #include "rd/sim/udp_sender.hpp"
@@ -50,6 +51,10 @@ struct MatchConfig {
     std::vector<std::string> publish_referee;  // e.g. 224.5.23.1:11003
     std::vector<LinkCut> cuts;
     double progress_every_s = 10.0;
+    // By TeamColor: the team's robots take other teams' software's commands (control
+    // ports) and no host of ours plays it. The latency team must not be external.
+    std::array<bool, 2> external{};
+    std::optional<ControlPortsConfig> control_ports;  // listen for other teams' software
 };
 
 struct LatencySample {
@@ -73,6 +78,8 @@ struct MatchResult {
     LatencySummary latency;  // of the team `latency_team`
     std::array<std::uint64_t, 2> command_digest{};
     std::array<std::uint64_t, 2> snapshots{};
+    ControlStats control;  // the control ports' datagrams (when they listened)
+    RemoteStats remote;
 };
 
 struct Progress {
@@ -91,13 +98,15 @@ enum class MatchError : std::uint8_t { Setup, Run };
 
 class Match {
    public:
-    // setups by TeamColor (yellow, blue).
+    // setups by TeamColor (yellow, blue); an external team's setup is not used.
     [[nodiscard]] static Result<std::unique_ptr<Match>, MatchError> create(const MatchConfig& config,
                                                                            std::array<TeamSetup, 2> setups,
                                                                            TeamColor latency_team);
     [[nodiscard]] Result<MatchResult, MatchError> run(const std::function<void(const Progress&)>& progress = {});
 
     [[nodiscard]] SimWorld& world() { return *world_; }
+    // Null unless config.control_ports.
+    [[nodiscard]] ControlPorts* control_ports() { return ports_.get(); }
     [[nodiscard]] perception::Pipeline& pipeline(TeamColor team) {
         return teams_[static_cast<std::size_t>(team)]->pipeline();
     }
@@ -108,6 +117,7 @@ class Match {
     [[nodiscard]] Result<Ok, MatchError> deliver(std::int64_t now_ns);
     void watch_latency(std::int64_t now_ns);
     [[nodiscard]] const std::vector<TruthRobot>& truth();
+    void serve_remote();
 
     struct Sent {
         std::uint16_t sequence = 0;
@@ -136,6 +146,9 @@ class Match {
     std::vector<LatencySample> latency_;
     double host_wall_s_ = 0.0;
     std::uint64_t frames_ = 0;
+    std::unique_ptr<RemoteDriver> remote_;
+    std::unique_ptr<ControlPorts> ports_;
+    std::vector<std::uint8_t> drain_;  // an external team's host modem's telemetry, read to nobody
 };
 
 }  // namespace rd::sim

@@ -67,8 +67,10 @@ class Physics {
     Physics& operator=(const Physics&) = delete;
 
     void place_robot(std::size_t i, const Eigen::Vector2d& pos_m, double theta_rad);
-    // z below the radius puts the ball on the floor.
-    void place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& vel_mps);
+    // World frame, in the plane.
+    void set_robot_velocity(std::size_t i, const Eigen::Vector2d& vel_mps, double omega_radps);
+    // z below the radius puts the ball on the floor; `rolling`: no sliding phase first.
+    void place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& vel_mps, bool rolling = false);
     // A kick: the ball leaves with this velocity (its sliding starts again).
     void kick_ball(const Eigen::Vector3d& vel_mps);
 

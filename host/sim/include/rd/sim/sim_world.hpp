@@ -61,6 +61,10 @@ class SimWorld {
     void place_robot(TeamColor team, std::size_t id, const Eigen::Vector2d& pos_m, double theta_rad) {
         physics_.place_robot(body(team, id), pos_m, theta_rad);
     }
+    // World frame.
+    void set_robot_velocity(TeamColor team, std::size_t id, const Eigen::Vector2d& vel_mps, double omega_radps) {
+        physics_.set_robot_velocity(body(team, id), vel_mps, omega_radps);
+    }
     // Cuts robot `id`'s radio link (its modem out of range) or restores it.
     void set_link_cut(TeamColor team, std::size_t id, bool cut);
     [[nodiscard]] Physics& physics() { return physics_; }

@@ -1,0 +1,303 @@
+// Other teams' software on the simulator, end to end over UDP on loopback: datagrams
+// built by field number go to the control ports, the robots' firmware runs the commands
+// (through the shared codec and the modem) and the physics moves them; the simulation
+// protocol's answers come back to the sender. And rd's own grsim:/simctl: transports
+// driving this simulator as they would drive grSim or ER-Force's.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "rd/codec/command_frame.hpp"
+#include "rd/radio/open.hpp"
+#include "rd/sim/control_ports.hpp"
+#include "wire.hpp"
+#include "wire_reader.hpp"
+
+// Last: CppUTest redefines new for leak detection.
+#include <CppUTest/TestHarness.h>
+
+namespace {
+
+using namespace rd;
+using rd::testkit::text;
+using rd::testkit::Wire;
+using rd::testkit::WireMessage;
+using sim::TeamColor;
+
+// Another team's program: a UDP socket on loopback.
+class Client {
+   public:
+    Client() {
+        fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        (void)::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    }
+    ~Client() { ::close(fd_); }
+    Client(const Client&) = delete;
+    Client& operator=(const Client&) = delete;
+    void send(std::uint16_t port, const std::vector<std::uint8_t>& bytes) const {
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_port = htons(port);
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        (void)::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    }
+    std::vector<std::uint8_t> receive(int wait_ms) const {
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, wait_ms) <= 0) return {};
+        std::vector<std::uint8_t> out(65536);
+        const ssize_t n = ::recv(fd_, out.data(), out.size(), 0);
+        out.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+        return out;
+    }
+
+   private:
+    int fd_ = -1;
+};
+
+// The simulated field with its robots spread out, the control ports on free ports.
+struct Field {
+    explicit Field(std::array<bool, 2> external) : world(sim::WorldConfig{}), driver(world, external) {
+        for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue})
+            for (std::size_t id = 0; id < world.robots_per_team(); ++id)
+                world.place_robot(team, id,
+                                  {team == TeamColor::Yellow ? 1.0 : -1.0, -2.0 + 0.8 * static_cast<double>(id)}, 0.0);
+        world.physics().place_ball({-3.0, 2.5, 0.0}, {0.0, 0.0, 0.0});
+        world.power_on();
+        auto p = sim::ControlPorts::open({"127.0.0.1", 0, 0, 0, 0}, driver);
+        CHECK_TRUE(p.ok());
+        ports = std::move(p.value());
+        run_ms(100);
+    }
+    // Steps the field, the ports read once a millisecond; a datagram on loopback can take
+    // a moment to be readable, so the first step waits for it.
+    void run_ms(int ms) {
+        for (int i = 0; i < ms; ++i) {
+            ports->poll();
+            world.step_ms();
+        }
+    }
+    // Reads until `datagrams` more have come in (waiting up to 50 ms for them).
+    void settle(std::uint64_t datagrams = 1) {
+        const auto count = [&] {
+            const auto& s = ports->stats();
+            return s.grsim_packets + s.robot_controls + s.simulator_commands;
+        };
+        for (int i = 0; i < 50 && count() < seen + datagrams; ++i) {
+            ::usleep(1000);
+            ports->poll();
+        }
+        seen = count();
+    }
+
+    sim::SimWorld world;
+    sim::RemoteDriver driver;
+    std::unique_ptr<sim::ControlPorts> ports;
+    std::uint64_t seen = 0;
+};
+
+std::uint16_t port(const Field& f, sim::ControlPort which) { return f.ports->port(which); }
+
+std::vector<std::uint8_t> grsim_forward(std::uint32_t id, bool yellow, float forward) {
+    Wire r;
+    r.varint(1, id).f32(2, 0).f32(3, 0).f32(4, forward).f32(5, 0).f32(6, 0).boolean(7, false).boolean(8, false);
+    Wire commands;
+    commands.f64(1, 0.0).boolean(2, yellow).message(3, r);
+    return Wire().message(1, commands).bytes();
+}
+
+std::vector<std::uint8_t> robot_control_local(std::uint32_t id, float forward, float left) {
+    Wire local;
+    local.f32(1, forward).f32(2, left).f32(3, 0.0f);
+    Wire c;
+    c.varint(1, id).message(2, Wire().message(2, local)).f32(5, 0.0f);
+    return Wire().message(1, c).bytes();
+}
+
+}  // namespace
+
+TEST_GROUP(ControlPorts){};
+
+TEST(ControlPorts, GrsimReplacementMovesTheBall) {
+    Field f({false, false});
+    Client client;
+    Wire ball;
+    ball.f64(1, 1.2).f64(2, -0.8).f64(3, 0.0).f64(4, 0.0);
+    client.send(port(f, sim::ControlPort::Grsim), Wire().message(2, Wire().message(1, ball)).bytes());
+    f.settle();
+    f.run_ms(5);
+    const auto b = f.world.physics().ball();
+    DOUBLES_EQUAL(1.2, b.pos_m.x(), 0.01);
+    DOUBLES_EQUAL(-0.8, b.pos_m.y(), 0.01);
+    LONGS_EQUAL(1, f.driver.stats().teleports);
+}
+
+TEST(ControlPorts, GrsimCommandDrivesAnExternalRobotThroughItsFirmware) {
+    Field f({true, false});  // yellow external
+    Client client;
+    const auto start = f.world.robot_state(TeamColor::Yellow, 2).pos_m;
+    for (int frame = 0; frame < 90; ++frame) {  // 1.5 s of commands at 60 Hz
+        client.send(port(f, sim::ControlPort::Grsim), grsim_forward(2, true, 1.0f));
+        f.settle();
+        f.run_ms(16);
+    }
+    const auto s = f.world.robot_state(TeamColor::Yellow, 2);
+    // Facing +x: forward is +x. The firmware's control takes about 0.5 s to reach 1 m/s.
+    CHECK(s.pos_m.x() - start.x() > 0.8);
+    DOUBLES_EQUAL(start.y(), s.pos_m.y(), 0.1);
+    DOUBLES_EQUAL(1.0, s.vel_mps.x(), 0.15);
+    const auto& link = f.world.robot(TeamColor::Yellow, 2).firmware().link().status();
+    CHECK(link.counters.accepted >= 85);  // the firmware took the commands as its own
+    LONGS_EQUAL(0, link.counters.stale);
+    // Nobody else moved.
+    CHECK(f.world.robot_state(TeamColor::Yellow, 3).vel_mps.norm() < 0.05);
+    // Commands stop: the firmware's failsafe brakes the robot.
+    f.run_ms(1000);
+    CHECK(f.world.robot_state(TeamColor::Yellow, 2).vel_mps.norm() < 0.05);
+}
+
+TEST(ControlPorts, GrsimCommandsForOurOwnTeamAreRefused) {
+    Field f({true, false});
+    Client client;
+    client.send(port(f, sim::ControlPort::Grsim), grsim_forward(1, false, 1.0f));  // blue: rd's host plays it
+    f.settle();
+    f.run_ms(200);
+    CHECK(f.world.robot_state(TeamColor::Blue, 1).vel_mps.norm() < 0.01);
+    LONGS_EQUAL(1, f.driver.stats().refused);
+    const auto notice = f.ports->take_notice();
+    CHECK(notice && notice->find("NOT_EXTERNAL") != std::string::npos);
+}
+
+TEST(ControlPorts, RobotControlMovesABlueRobotAndIsAnswered) {
+    Field f({false, true});  // blue external
+    Client client;
+    const auto start = f.world.robot_state(TeamColor::Blue, 0).pos_m;
+    std::vector<std::uint8_t> answer;
+    for (int frame = 0; frame < 60; ++frame) {
+        client.send(port(f, sim::ControlPort::Blue), robot_control_local(0, 0.0f, -1.0f));  // to its right
+        f.settle();
+        f.run_ms(16);
+        if (frame == 0) answer = client.receive(500);
+    }
+    const auto s = f.world.robot_state(TeamColor::Blue, 0);
+    CHECK(start.y() - s.pos_m.y() > 0.5);  // facing +x, right is -y
+    DOUBLES_EQUAL(start.x(), s.pos_m.x(), 0.1);
+    const WireMessage m(answer);
+    CHECK_TRUE(m.ok());
+    LONGS_EQUAL(0, m.all(1).size());  // no errors
+    const WireMessage feedback = m.message(2);
+    CHECK_TRUE(feedback.ok());
+    LONGS_EQUAL(0, feedback.field(1)->value);  // robot 0
+    LONGS_EQUAL(0, feedback.field(2)->value);  // the ball is far away
+    // The yellow port refuses: yellow is not external here.
+    const Client other;
+    other.send(port(f, sim::ControlPort::Yellow), robot_control_local(1, 1.0f, 0.0f));
+    f.settle();
+    const WireMessage refused(other.receive(500));
+    const WireMessage error = refused.message(1);
+    CHECK_TRUE(error.ok());
+    STRCMP_EQUAL("NOT_EXTERNAL", text(error, 1).c_str());
+}
+
+TEST(ControlPorts, WheelSpeedsTurnTheRobot) {
+    Field f({false, true});
+    Client client;
+    Wire wheels;  // every wheel 0.3 m/s along the floor: a turn on the spot
+    wheels.f32(1, 0.3f).f32(2, 0.3f).f32(3, 0.3f).f32(4, 0.3f);
+    Wire c;
+    c.varint(1, 0).message(2, Wire().message(1, wheels));
+    for (int frame = 0; frame < 30; ++frame) {
+        client.send(port(f, sim::ControlPort::Blue), Wire().message(1, c).bytes());
+        f.settle();
+        f.run_ms(16);
+    }
+    const auto s = f.world.robot_state(TeamColor::Blue, 0);
+    DOUBLES_EQUAL(0.3 / 0.078, s.omega_radps, 0.6);  // v / R of our wheels, counter-clockwise
+    CHECK(s.vel_mps.norm() < 0.1);
+}
+
+TEST(ControlPorts, SimulatorCommandTeleportsAndSetsTheSpeed) {
+    Field f({false, false});
+    Client client;
+    Wire id;
+    id.varint(1, 4).varint(2, 1);  // yellow 4
+    Wire robot;
+    robot.message(1, id).f32(2, -1.0f).f32(3, -1.5f).f32(4, 1.0f);
+    Wire ball;
+    ball.f32(1, 2.0f).f32(2, 1.0f).f32(3, 0.0f).f32(4, 0.0f).f32(5, 0.0f);
+    Wire control;
+    control.message(1, ball).message(2, robot).f32(3, 4.0f);
+    client.send(port(f, sim::ControlPort::Simulator), Wire().message(1, control).bytes());
+    f.settle();
+    const WireMessage answer(client.receive(500));
+    CHECK_TRUE(answer.ok());
+    LONGS_EQUAL(0, answer.fields().size());  // no errors
+    f.run_ms(2);
+    const auto s = f.world.robot_state(TeamColor::Yellow, 4);
+    DOUBLES_EQUAL(-1.0, s.pos_m.x(), 0.01);
+    DOUBLES_EQUAL(-1.5, s.pos_m.y(), 0.01);
+    DOUBLES_EQUAL(1.0, s.theta_rad, 0.01);
+    DOUBLES_EQUAL(2.0, f.world.physics().ball().pos_m.x(), 0.01);
+    DOUBLES_EQUAL(4.0, *f.ports->take_speed(), 0.0);
+    CHECK_FALSE(f.ports->take_speed().has_value());
+    // A robot the field does not have: an error in the answer.
+    Wire ghost_id;
+    ghost_id.varint(1, 11).varint(2, 2);
+    client.send(port(f, sim::ControlPort::Simulator),
+                Wire().message(1, Wire().message(2, Wire().message(1, ghost_id).f32(2, 0.0f))).bytes());
+    f.settle();
+    const WireMessage refused(client.receive(500));
+    const WireMessage error = refused.message(1);
+    STRCMP_EQUAL("UNKNOWN_ROBOT", text(error, 1).c_str());
+    // Bytes that are no SimulatorCommand: a DECODE error, counted.
+    client.send(port(f, sim::ControlPort::Simulator), {0xff, 0xff, 0xff});
+    f.settle();
+    const WireMessage junk(client.receive(500));
+    STRCMP_EQUAL("DECODE", text(junk.message(1), 1).c_str());
+    LONGS_EQUAL(1, f.ports->stats().malformed);
+}
+
+// rd's transports as another team's program would use them against grSim: the command
+// frames our loop sends, through grsim: and simctl:, into this simulator.
+TEST(ControlPorts, OurGrsimAndSimctlTransportsDriveTheSimulator) {
+    Field f({true, true});
+    auto grsim =
+        radio::open_radio("grsim:127.0.0.1:" + std::to_string(port(f, sim::ControlPort::Grsim)) + "?team=yellow");
+    auto simctl =
+        radio::open_radio("simctl:127.0.0.1:" + std::to_string(port(f, sim::ControlPort::Blue)) + "?team=blue");
+    CHECK_TRUE(grsim.ok());
+    CHECK_TRUE(simctl.ok());
+    codec::CommandFrame frame;
+    frame.robot_count = 1;
+    frame.robots[0].robot_id = 3;
+    frame.robots[0].vx_mps = 1.0f;
+    std::array<std::uint8_t, codec::kMaxCommandFrameBytes> bytes{};
+    radio::RadioEvents events;
+    const auto y0 = f.world.robot_state(TeamColor::Yellow, 3).pos_m;
+    const auto b0 = f.world.robot_state(TeamColor::Blue, 3).pos_m;
+    for (int i = 0; i < 30; ++i) {
+        frame.sequence = static_cast<std::uint16_t>(i);
+        const auto e = codec::encode_command(frame, bytes);
+        for (auto* r : {grsim.value().get(), simctl.value().get()}) {
+            (void)r->send_command(std::span(bytes).first(e.size));
+            CHECK_TRUE(r->poll(f.world.now_ns(), 0, events).ok());
+        }
+        f.settle(2);
+        f.run_ms(16);
+    }
+    CHECK(f.world.robot_state(TeamColor::Yellow, 3).pos_m.x() - y0.x() > 0.25);
+    CHECK(f.world.robot_state(TeamColor::Blue, 3).pos_m.x() - b0.x() > 0.25);
+    LONGS_EQUAL(30, grsim.value()->stats().delivered);
+    // simctl: read the answers (RobotControlResponse, no errors).
+    for (int i = 0; i < 5; ++i) (void)simctl.value()->poll(f.world.now_ns(), 5, events);
+    CHECK(simctl.value()->stats().replies_accepted > 0);
+    CHECK(events.notices.empty());
+}
