@@ -9,13 +9,18 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <thread>
 
 #include "rd/codec/command_frame.hpp"
 #include "rd/radio/open.hpp"
 #include "rd/sim/control_ports.hpp"
+#include "rd/sim/match.hpp"
+#include "rd/sim/scripted_opponent.hpp"
 #include "wire.hpp"
 #include "wire_reader.hpp"
 
@@ -300,4 +305,46 @@ TEST(ControlPorts, OurGrsimAndSimctlTransportsDriveTheSimulator) {
     for (int i = 0; i < 5; ++i) (void)simctl.value()->poll(f.world.now_ns(), 5, events);
     CHECK(simctl.value()->stats().replies_accepted > 0);
     CHECK(events.notices.empty());
+}
+
+// A whole match with blue left to another program: no host of ours for blue, its robots
+// driven through the grSim port while the match runs (as fast as it goes), ours played.
+TEST(ControlPorts, ExternalOpponentInAMatch) {
+    sim::MatchConfig mc;
+    mc.duration_s = 12.0;
+    mc.game = sim::game_for_duration(mc.duration_s);
+    mc.external = {false, true};
+    mc.control_ports = sim::ControlPortsConfig{"127.0.0.1", 0, 0, 0, 0};
+    std::array<sim::TeamSetup, 2> setups;
+    for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+        setups[static_cast<std::size_t>(team)].host.team.color = team;
+        setups[static_cast<std::size_t>(team)].controller = std::make_unique<sim::ScriptedOpponent>();
+    }
+    auto match = sim::Match::create(mc, std::move(setups), TeamColor::Yellow);
+    CHECK_TRUE(match.ok());
+    const std::uint16_t grsim = match.value()->control_ports()->port(sim::ControlPort::Grsim);
+    std::atomic<bool> done{false};
+    std::thread other_team([&] {
+        const Client client;
+        while (!done.load()) {  // blue robot 2 turns on the spot, as long as the match lasts
+            Wire r;
+            r.varint(1, 2).f32(2, 0).f32(3, 0).f32(4, 0).f32(5, 0).f32(6, 3.0f).boolean(7, false).boolean(8, false);
+            client.send(grsim, Wire().message(1, Wire().f64(1, 0.0).boolean(2, false).message(3, r)).bytes());
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+    });
+    auto result = match.value()->run();
+    done.store(true);
+    other_team.join();
+    CHECK_TRUE(result.ok());
+    const sim::MatchResult& r = result.value();
+    CHECK(r.simulated_s >= 12.0);
+    CHECK(r.control.grsim_packets > 0);
+    CHECK(r.remote.commands > 0);
+    LONGS_EQUAL(0, r.remote.refused);
+    LONGS_EQUAL(0, r.snapshots[static_cast<std::size_t>(TeamColor::Blue)]);  // no host of ours for blue
+    CHECK(r.snapshots[static_cast<std::size_t>(TeamColor::Yellow)] > 600);   // ours played (60 Hz)
+    const auto& link = match.value()->world().robot(TeamColor::Blue, 2).firmware().link().status();
+    CHECK(link.counters.accepted > 0);
+    LONGS_EQUAL(0, link.counters.stale);
 }
