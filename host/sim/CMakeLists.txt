@@ -20,6 +20,9 @@ add_library(rd_sim_remote STATIC
 target_include_directories(rd_sim_remote PUBLIC include)
 target_link_libraries(rd_sim_remote PUBLIC rd_sim_physics rd_codec rd_result PRIVATE rd_proto)
 rd_target_defaults(rd_sim_remote)
+if(RD_FUZZ)
+    target_compile_options(rd_sim_remote PRIVATE -fsanitize=fuzzer-no-link)  # coverage guides its decoders' fuzzers
+endif()
 
 add_library(rd_sim STATIC
     src/game_controller.cpp

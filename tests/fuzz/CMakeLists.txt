@@ -80,6 +80,15 @@ rd_add_fuzzer(fuzz_view_request view_request_fuzz.cpp LIBS rd_view MAX_LEN 1024 
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_view_request.corpus/seed_settings.json
      "{\"team_color\": \"blue\", \"max_robots\": 3, \"play_lock\": \"defend\", \"playback\": \"step\", \"seek_s\": 2.5}")
 
-# What other teams' software sends the simulator's control ports (grSim, the SSL simulation protocol).
+# What other teams' software sends the simulator's control ports (grSim, the SSL simulation
+# protocol), from valid messages built by field number.
 rd_add_fuzzer(fuzz_grsim_packet grsim_packet_fuzz.cpp LIBS rd_sim_remote MAX_LEN 1024 RUNS 200000)
 rd_add_fuzzer(fuzz_sim_protocol sim_protocol_fuzz.cpp LIBS rd_sim_remote rd_proto MAX_LEN 1024 RUNS 200000)
+add_executable(fuzz_make_sim_seeds make_sim_seeds.cpp)
+target_include_directories(fuzz_make_sim_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/host/support)
+rd_target_defaults(fuzz_make_sim_seeds)
+rd_add_test(fuzz-sim-seeds COMMAND fuzz_make_sim_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_grsim_packet.corpus
+                                                       ${CMAKE_CURRENT_BINARY_DIR}/fuzz_sim_protocol.corpus)
+set_tests_properties(${RD_TEST_PREFIX}fuzz-sim-seeds PROPERTIES FIXTURES_SETUP sim_seeds)
+set_tests_properties(${RD_TEST_PREFIX}fuzz_grsim_packet ${RD_TEST_PREFIX}fuzz_sim_protocol
+                     PROPERTIES FIXTURES_REQUIRED sim_seeds)
