@@ -38,7 +38,8 @@ Result<std::unique_ptr<Match>, MatchError> Match::create(const MatchConfig& conf
     m->gc_ = std::make_unique<GameController>(config.world.field, config.game, kEpoch_s);
     m->stats_ = std::make_unique<MatchStats>(config.world.field);
     Match* self = m.get();
-    if (config.external[at(latency_team)]) return fail(MatchError::Setup, "the latency team is played by rd");
+    if (config.external[at(latency_team)])
+        return fail(MatchError::Setup, "the latency team must be one of ours, not external");
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
         if (config.external[at(team)]) continue;
         TeamSetup& s = setups[at(team)];
