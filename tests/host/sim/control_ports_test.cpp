@@ -323,13 +323,18 @@ TEST(ControlPorts, ExternalOpponentInAMatch) {
     auto match = sim::Match::create(mc, std::move(setups), TeamColor::Yellow);
     CHECK_TRUE(match.ok());
     const std::uint16_t grsim = match.value()->control_ports()->port(sim::ControlPort::Grsim);
+    // Blue robot 2 turns on the spot, as long as the match lasts. The packet and the socket
+    // are made here: the other thread must not allocate (CppUTest's leak detector is not
+    // thread-safe).
+    Wire turn;
+    turn.varint(1, 2).f32(2, 0).f32(3, 0).f32(4, 0).f32(5, 0).f32(6, 3.0f).boolean(7, false).boolean(8, false);
+    const std::vector<std::uint8_t> packet =
+        Wire().message(1, Wire().f64(1, 0.0).boolean(2, false).message(3, turn)).bytes();
+    const Client client;
     std::atomic<bool> done{false};
     std::thread other_team([&] {
-        const Client client;
-        while (!done.load()) {  // blue robot 2 turns on the spot, as long as the match lasts
-            Wire r;
-            r.varint(1, 2).f32(2, 0).f32(3, 0).f32(4, 0).f32(5, 0).f32(6, 3.0f).boolean(7, false).boolean(8, false);
-            client.send(grsim, Wire().message(1, Wire().f64(1, 0.0).boolean(2, false).message(3, r)).bytes());
+        while (!done.load()) {
+            client.send(grsim, packet);
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
         }
     });
