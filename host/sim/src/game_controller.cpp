@@ -15,6 +15,7 @@ constexpr double kRobotRadius_m = 0.089;
 constexpr double kContact_m = 0.008;       // ball surface to robot hull, counted as a touch
 constexpr double kTouchHeight_m = 0.15;    // a ball higher flies over the robots
 constexpr double kPlacementInset_m = 0.2;  // free kicks after the ball went out
+constexpr double kFreeKickFromDefenseArea_m = 1.0;
 constexpr std::int64_t kCheckPeriodNs = 10'000'000;
 
 std::int64_t ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
@@ -108,8 +109,10 @@ bool GameController::in_defense_area(const Eigen::Vector2d& p, double sign, doub
            depth_from_line < field_.penalty_depth_m + margin && depth_from_line > -field_.boundary_width_m;
 }
 
+// The rules place a free kick awarded near a defense area 1 m from it: closer, the taker
+// could not stand behind the ball without entering the area's margin.
 Eigen::Vector2d GameController::outside_defense_area(const Eigen::Vector2d& p, double sign) const {
-    return {sign * (0.5 * field_.length_m - field_.penalty_depth_m - 0.3),
+    return {sign * (0.5 * field_.length_m - field_.penalty_depth_m - kFreeKickFromDefenseArea_m),
             std::clamp(p.y(), -0.5 * field_.penalty_width_m, 0.5 * field_.penalty_width_m)};
 }
 
@@ -176,6 +179,9 @@ void GameController::check_running(std::int64_t now_ns, const BallState& ball) {
         e.location_m = p;
         ++(scorer == TeamColor::Yellow ? msg_.yellow : msg_.blue).score;
         stop_play(now_ns, e);
+        // The net holds the ball: one bouncing back out would roll at the robots keeping
+        // their STOP distance.
+        placement_ = p;
         msg_.designated_position_m = Eigen::Vector2d(0.0, 0.0);
         msg_.next_command = for_team(other(scorer), Command::PrepareKickoffYellow, Command::PrepareKickoffBlue);
         pending_ = Pending::Prepare;
@@ -236,7 +242,6 @@ void GameController::check_stopped(std::int64_t now_ns, const BallState& ball, c
 }
 
 void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball) {
-    (void)ball;
     if (place_later_ && now_ns >= place_later_->first) {
         placement_ = place_later_->second;
         place_later_.reset();
@@ -287,6 +292,7 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             kick_pending_ = true;
             kicker_ = pending_team_;
             kick_spot_m = Eigen::Vector2d(0.0, 0.0);
+            replace_ball_on_spot(ball);
             kick_allowed_ns_ = now_ns;
             break;
         case Pending::FreeKick:
@@ -295,6 +301,7 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             kick_pending_ = true;
             kicker_ = pending_team_;
             kick_spot_m = msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0));
+            replace_ball_on_spot(ball);
             kick_allowed_ns_ = now_ns;
             break;
         case Pending::SecondHalf:
@@ -318,6 +325,14 @@ void GameController::update(std::int64_t now_ns, const BallState& ball, const st
         check_stopped(now_ns, ball, robots);
     }
     advance_schedule(now_ns, ball);
+}
+
+// A ball pushed off its spot while the robots took their places (a kickoff's kicker
+// standing at it, a bump) is put back before the kick is allowed, as the referee would:
+// otherwise it counts as in play at once and, left in their half at our kickoff, our kicker
+// may not reach it.
+void GameController::replace_ball_on_spot(const BallState& ball) {
+    if ((ball.pos_m.head<2>() - kick_spot_m).norm() > referee::kBallMovedDistance_m) placement_ = kick_spot_m;
 }
 
 std::optional<Eigen::Vector2d> GameController::take_ball_placement() {

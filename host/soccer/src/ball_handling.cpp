@@ -15,8 +15,18 @@ constexpr double kStaging_m = 0.28;          // stand here behind the ball befor
 constexpr double kAlignedLateral_m = 0.035;  // off the kick line by less: aligned
 constexpr double kAlignedHeading_rad = 0.12;
 constexpr double kArmTimeout_s = 0.5;
+constexpr double kArmedOnTheWay_rad = 0.25;
 
 double heading_error(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
+
+// The last approach to a still ball drives a proportional velocity, not the planner's
+// time-optimal way: that overshoots sideways over these few centimetres, and the robot
+// then passes beside the ball instead of through it.
+constexpr double kLineUpGain_per_s = 4.0;  // velocity per metre off the target (or the kick line)
+
+Eigen::Vector2d capped(const Eigen::Vector2d& v, double v_max) {
+    return v.norm() > v_max ? Eigen::Vector2d(v * (v_max / v.norm())) : v;
+}
 
 constexpr double kPushing_m = 0.2;
 constexpr double kPushingSpeed_mps = 0.5;
@@ -105,17 +115,24 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
         // Through the ball: the kicker fires when the IR pairs see it.
         in.target_m = ball + dir * 0.05;
         in.speed_limit_mps = c.config.approach_speed_mps;
+        // Forward at the approach speed, steering back onto the kick line.
+        const Eigen::Vector2d off_line = rel + dir * behind;
+        in.velocity_mps = capped(dir * c.config.approach_speed_mps - off_line * kLineUpGain_per_s,
+                                 c.config.approach_speed_mps);
         in.kick = kick;
     } else if (behind > 0.0 && lateral < 0.5 * behind + 0.02) {
         // In the cone behind the ball: line up on the kick spot.
         // Armed already: from behind, the ball reaches the sensor only the right way round.
         in.target_m = kick_spot(ball, aim);
         in.speed_limit_mps = std::max(c.config.approach_speed_mps, 0.5 * c.robot.limits.v_max_mps);
+        in.velocity_mps = capped((in.target_m - me.pos_m) * kLineUpGain_per_s, in.speed_limit_mps);
         in.kick = kick;
     } else {
-        // Around the ball to the staging point, without touching it.
+        // Around the ball to the staging point, without touching it; facing the aim
+        // already, a ball that reaches the sensor on the way goes the right way: kick it.
         in.target_m = ball - dir * kStaging_m;
         in.ball_clearance_m = kStaging_m - 0.06;
+        if (heading_error(me.theta_rad, kick_heading) < kArmedOnTheWay_rad) in.kick = kick;
     }
     return in;
 }

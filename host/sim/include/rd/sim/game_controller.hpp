@@ -103,6 +103,7 @@ class GameController {
     void command(referee::Command c, std::int64_t now_ns);
     void stop_play(std::int64_t now_ns, referee::GameEvent event, bool record = true);
     void free_kick_after_stop(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m);
+    void replace_ball_on_spot(const BallState& ball);
     void foul(TeamColor by, referee::GameEventType type, std::uint8_t robot, const Eigen::Vector2d& where);
     void detect_touches(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots,
                         const std::vector<KickRecord>& kicks);
