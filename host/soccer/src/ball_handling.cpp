@@ -12,8 +12,8 @@ namespace {
 
 constexpr double kContact_m = kRobotRadius_m + kBallRadius_m + 0.005;  // centre to ball centre, touching
 constexpr double kStaging_m = 0.28;          // stand here behind the ball before the last approach
-constexpr double kAlignedLateral_m = 0.035;  // off the kick line by less: aligned
-constexpr double kAlignedHeading_rad = 0.12;
+constexpr double kAlignedLateral_m = 0.05;  // off the kick line by less: aligned (the push steers back onto it)
+constexpr double kAlignedHeading_rad = 0.2;
 constexpr double kArmTimeout_s = 0.5;
 constexpr double kArmedOnTheWay_rad = 0.25;
 
