@@ -89,6 +89,36 @@ TEST(GameController, AGoalCountsAndTheTeamThatConcededKicksOff) {
     DOUBLES_EQUAL(0.0, f.ball.pos_m.x(), 1e-9);
 }
 
+TEST(GameController, AScoredBallStaysInTheNet) {
+    Field f;
+    f.into_play();
+    f.ball.pos_m = {-4.6, 0.1, 0.0215};
+    f.ball.vel_mps = {1.0, 0.0, 0.0};  // bouncing back out of the goal
+    f.now += kMs;
+    f.gc.update(f.now, f.ball, f.robots, {});
+    CHECK_EQUAL(1u, f.gc.score(TeamColor::Yellow));
+    // Placed (at rest) where it crossed the line, before it can roll back out.
+    const auto placed = f.gc.take_ball_placement();
+    CHECK_TRUE(placed.has_value());
+    DOUBLES_EQUAL(-4.6, placed->x(), 1e-9);
+    DOUBLES_EQUAL(0.1, placed->y(), 1e-9);
+}
+
+TEST(GameController, ABallPushedOffTheKickoffSpotIsPutBackAtNormalStart) {
+    Field f;
+    f.advance(2.0);
+    CHECK(f.gc.state().command == Command::PrepareKickoffBlue);
+    f.ball.pos_m = {0.36, 0.06, 0.0215};  // a robot taking its place pushed it
+    f.advance(3.0);
+    CHECK(f.gc.state().command == Command::NormalStart);
+    DOUBLES_EQUAL(0.0, f.ball.pos_m.x(), 1e-9);
+    DOUBLES_EQUAL(0.0, f.ball.pos_m.y(), 1e-9);
+    CHECK_FALSE(f.gc.running());  // not in play until kicked
+    // Not taken in 10 s: FORCE_START, as for a free kick.
+    f.advance(10.1);
+    CHECK(f.gc.state().command == Command::ForceStart);
+}
+
 TEST(GameController, ABallOverTheCrossbarHeightIsNoGoalButAGoalLineOut) {
     Field f;
     f.into_play();
@@ -133,6 +163,9 @@ TEST(GameController, ADefenderTouchingTheBallInItsDefenseAreaFouls) {
     CHECK(f.gc.state().game_events[0].type == rd::referee::GameEventType::DefenderInDefenseArea);
     f.advance(3.1);
     CHECK(f.gc.state().command == Command::DirectFreeYellow);
+    // 1 m outside the area's front (division B: 1 m deep, the goal line at -4.5).
+    DOUBLES_EQUAL(-2.5, f.gc.state().designated_position_m->x(), 1e-9);
+    DOUBLES_EQUAL(-2.5, f.ball.pos_m.x(), 1e-9);
     // The keeper may.
     Field k;
     k.into_play();
