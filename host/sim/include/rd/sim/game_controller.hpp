@@ -131,6 +131,7 @@ class GameController {
     void command(referee::Command c, std::int64_t now_ns);
     void stop_play(std::int64_t now_ns, referee::GameEvent event, bool record = true);
     void free_kick_after_stop(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m);
+    void replace_ball_on_spot(const BallState& ball);
     void award_free_kick(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m, bool second_try);
     void controller_places(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m);
     void check_placement(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots);
@@ -139,7 +140,7 @@ class GameController {
                         const std::vector<KickRecord>& kicks);
     void check_running(std::int64_t now_ns, const BallState& ball);
     void check_stopped(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots);
-    void advance_schedule(std::int64_t now_ns);
+    void advance_schedule(std::int64_t now_ns, const BallState& ball);
     [[nodiscard]] bool in_defense_area(const Eigen::Vector2d& p, double sign, double margin) const;
     [[nodiscard]] Eigen::Vector2d outside_defense_area(const Eigen::Vector2d& p, double sign) const;
 
