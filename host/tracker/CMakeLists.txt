@@ -1,6 +1,7 @@
 add_library(rd_tracker STATIC
     src/ball_motion.cpp
     src/ball_filter.cpp
+    src/ball_flight.cpp
     src/ball_tracker.cpp
     src/robot_model_filter.cpp
     src/robot_filter.cpp

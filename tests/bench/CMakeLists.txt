@@ -11,6 +11,10 @@ add_executable(tracker_accuracy tracker_accuracy.cpp)
 target_link_libraries(tracker_accuracy PRIVATE rd_perception_testkit)
 rd_target_defaults(tracker_accuracy)
 
+add_executable(tracker_sim_accuracy tracker_sim_accuracy.cpp)
+target_link_libraries(tracker_sim_accuracy PRIVATE rd_sim_testkit)
+rd_target_defaults(tracker_sim_accuracy)
+
 add_executable(loop_bench loop_bench.cpp)
 target_link_libraries(loop_bench PRIVATE rd_loop rd_perception_testkit benchmark::benchmark)
 rd_target_defaults(loop_bench)
@@ -56,3 +60,7 @@ rd_add_test(bench-smoke.tracker_accuracy
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tracker_accuracy> -DOUT=${RD_FIGURES_DIR}/tracker_accuracy.txt
             -P ${PROJECT_SOURCE_DIR}/tests/figures/run_to_file.cmake)
 set_tests_properties(${RD_TEST_PREFIX}bench-smoke.tracker_accuracy PROPERTIES FIXTURES_SETUP rd_figures)
+rd_add_test(bench-smoke.tracker_sim_accuracy
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tracker_sim_accuracy> -DOUT=${RD_FIGURES_DIR}/tracker_sim_accuracy.txt
+            -P ${PROJECT_SOURCE_DIR}/tests/figures/run_to_file.cmake)
+set_tests_properties(${RD_TEST_PREFIX}bench-smoke.tracker_sim_accuracy PROPERTIES FIXTURES_SETUP rd_figures)

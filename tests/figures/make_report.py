@@ -4,7 +4,7 @@
 The tests that measure write their figures into one folder (RD_FIGURES_DIR, by default
 build/figures): the SH2A image sizes and tick cycles (`key = value` files from
 tests/target), the benchmarks' Google Benchmark JSON (bench/*.json) and the tracker
-accuracy tables (tracker_accuracy.txt). This script turns them into one report, and
+accuracy tables (tracker_accuracy.txt, tracker_sim_accuracy.txt). This script turns them into one report, and
 keeps the README's generated section equal to it:
 
   make_report.py FIGURES_DIR --report OUT.md             write the report
@@ -43,6 +43,8 @@ FIRMWARE = [
 ]
 BENCHMARKS = ["codec_bench", "perception_bench"]
 TRACKER_TABLES = ["Rolling, steady", "Robots (sigma"]
+SIM_TRACKER_TABLES = ["Simulator truth, rolling", "Simulator truth, straight",
+                      "Simulator truth, chip kicks from rest (the kicker 5", "Simulator truth, chip kicks from rest (the kicker 0"]
 
 
 class Missing(Exception):
@@ -97,18 +99,25 @@ def benchmark_lines(folder):
     return rows
 
 
-def tracker_lines(folder):
-    path = folder / "tracker_accuracy.txt"
+def table_lines(folder, name, tables, title):
+    path = folder / f"{name}.txt"
     if not path.exists():
-        raise Missing(f"{path} (written by the native preset's bench-smoke.tracker_accuracy)")
+        raise Missing(f"{path} (written by the native preset's bench-smoke.{name})")
     paragraphs = path.read_text().strip().split("\n\n")
-    chosen = [p for p in paragraphs if any(p.startswith(t) for t in TRACKER_TABLES)]
-    if len(chosen) != len(TRACKER_TABLES):
-        raise Missing(f"the tables {TRACKER_TABLES} in {path}")
-    lines = ["Tracker against its independent ball and robot truth (`tracker_accuracy`, seeded):", "", "```text"]
+    chosen = [p for p in paragraphs if any(p.startswith(t) for t in tables)]
+    if len(chosen) != len(tables):
+        raise Missing(f"the tables {tables} in {path}")
+    lines = [title, "", "```text"]
     for p in chosen:
         lines += [l.rstrip() for l in p.splitlines()] + [""]
     return lines[:-1] + ["```"]
+
+
+def tracker_lines(folder):
+    return (table_lines(folder, "tracker_accuracy", TRACKER_TABLES,
+                        "Tracker against its independent ball and robot truth (`tracker_accuracy`, seeded):") + [""] +
+            table_lines(folder, "tracker_sim_accuracy", SIM_TRACKER_TABLES,
+                        "Tracker against the built-in simulator's ground truth (`tracker_sim_accuracy`, seeded):"))
 
 
 def report(folder):

@@ -53,8 +53,10 @@ std::size_t members(LoopSettings& c) {
     return 1;
 }
 std::size_t members(BallConfig& c) {
-    [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m, n, o, p, q, r, t, u, v, w, x, y] = c;
-    return 23;
+    [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m, n, o, p, q, r, t, u, v, w, x, y, chip_window,
+                            chip_min, chip_gain, chip_vz, flight_gate, flight_lost, flight_end, hop_first, hop_other,
+                            hop_z] = c;
+    return 33;
 }
 std::size_t members(tracker::RobotConfig& c) {
     [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m] = c;
@@ -186,6 +188,25 @@ Section<HostConfig> ball_section() {
                 B::real<&BallConfig::birth_window_s>("birth_window_s", "s", kPositive,
                                                      "birth: detections older than this are forgotten"),
                 B::real<&BallConfig::timeout_s>("timeout_s", "s", kPositive, "no update for this long: the track dies"),
+                B::real<&BallConfig::chip_window_s>("chip_window_s", "s", {0.0, 2.0},
+                                                    "a chip is recognised only this long after a kick from rest"),
+                B::integer<&BallConfig::chip_min_detections>("chip_min_detections", "detections", {4, 100},
+                                                             "... from this many detections on"),
+                B::real<&BallConfig::chip_chi2_gain>("chip_chi2_gain", "", kPositive,
+                                                     "... when a flight explains them this much better (chi-square)"),
+                B::real<&BallConfig::chip_min_vz_mps>("chip_min_vz_mps", "m/s", kPositive,
+                                                      "... and rises at least this fast"),
+                B::real<&BallConfig::flight_gate_m>("flight_gate_m", "m", kPositive,
+                                                    "a detection farther from where the flight is seen: not it"),
+                B::real<&BallConfig::flight_lost_s>("flight_lost_s", "s", kPositive,
+                                                    "no detection fits the flight this long: it was no chip"),
+                B::real<&BallConfig::flight_end_vz_mps>("flight_end_vz_mps", "m/s", {0.0, 10.0},
+                                                        "hops rising slower than this are rolling again"),
+                B::real<&BallConfig::hop_damping_xy_first>("hop_damping_xy_first", "", {0.0, 1.0},
+                                                           "speed along the floor kept at a chip's first hop, until "
+                                                           "the vision sends its chip model"),
+                B::real<&BallConfig::hop_damping_xy_other>("hop_damping_xy_other", "", {0.0, 1.0}, "... at later hops"),
+                B::real<&BallConfig::hop_damping_z>("hop_damping_z", "", {0.0, 1.0}, "vertical speed kept at a hop"),
             }};
 }
 

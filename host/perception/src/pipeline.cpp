@@ -79,7 +79,7 @@ void Pipeline::on_geometry(const vision::VisionPacket& packet) {
     field_ = *packet.geometry;
     cameras_ = std::make_shared<const std::vector<vision::CameraInfo>>(packet.cameras);
     ball_models_ = packet.ball_models;
-    tracker_.set_geometry(field_, packet.ball_models);
+    tracker_.set_geometry(field_, packet.ball_models, packet.cameras);
     flipped_markings_ = field_.markings
                             ? std::make_shared<const vision::FieldMarkings>(world::rotated_markings(*field_.markings))
                             : nullptr;

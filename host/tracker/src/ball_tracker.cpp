@@ -13,6 +13,11 @@ constexpr double kPriorDecelSigma = 0.3;   // how little we know the carpet with
 constexpr double kModelDecelSigma = 0.05;  // ... with the vision's ball model
 constexpr double kSlidePriorSigma = 1.0;
 constexpr double kKickCone = 0.866;  // cos 30 deg
+constexpr double kKickHeightSigma_m = 0.05;  // a chip's height at its first detection
+constexpr double kFitChi2PerDof = 4.0;       // a flight that fits worse than this is none
+constexpr double kOutlierSigmas = 4.0;
+constexpr double kRefitSpan_s = 0.04;      // the kick's line refitted over its first detections,
+constexpr double kRefitMinSpan_s = 0.012;  // ... once they span this much (closer, the filter knows better)
 
 }  // namespace
 
@@ -24,7 +29,20 @@ BallTracker::BallTracker(const BallConfig& config)
     set_geometry(vision::FieldGeometry{}, std::nullopt);  // the Division A walls until geometry arrives
 }
 
-void BallTracker::set_geometry(const vision::FieldGeometry& field, const std::optional<vision::BallModels>& models) {
+void BallTracker::set_geometry(const vision::FieldGeometry& field, const std::optional<vision::BallModels>& models,
+                               std::span<const vision::CameraInfo> cameras) {
+    if (!cameras.empty()) {
+        cameras_.fill(std::nullopt);
+        for (const vision::CameraInfo& c : cameras) {
+            if (c.id < cameras_.size() && c.position_m && c.position_m->z() > 0.5) cameras_[c.id] = c.position_m;
+        }
+    }
+    if (models && models->chip_fixed_loss) {
+        const auto& c = *models->chip_fixed_loss;
+        config_.hop_damping_xy_first = c.damping_xy_first_hop;
+        config_.hop_damping_xy_other = c.damping_xy_other_hops;
+        config_.hop_damping_z = c.damping_z;
+    }
     walls_.x_m = field.length_m / 2.0 + field.boundary_width_goal_line_m;
     walls_.y_m = field.width_m / 2.0 + field.boundary_width_m;
     walls_.goal_line_x_m = field.length_m / 2.0;
@@ -79,6 +97,11 @@ BallTracker::KickLook BallTracker::kick_look(const Track& track, const Eigen::Ve
 }
 
 void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown) {
+    // A new ball: what follows may be a chip (a kick from rest: see process_ground).
+    if (!main_) {
+        since_kick_.clear();
+        from_rest_ = false;
+    }
     BallKinematics k;
     k.pos_m = z;
     double speed_sigma = 1.5;
@@ -112,12 +135,154 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown) {
     ++stats_.challenges;
 }
 
+HopDamping BallTracker::damping() const {
+    return {config_.hop_damping_xy_first, config_.hop_damping_xy_other, config_.hop_damping_z};
+}
+
+const std::optional<Eigen::Vector3d>& BallTracker::camera(std::uint32_t id) const {
+    static const std::optional<Eigen::Vector3d> kNone;
+    return id < cameras_.size() ? cameras_[id] : kNone;
+}
+
 void BallTracker::process(const vision::DetectionFrame& frame, std::span<const Obstacle> robots) {
     const double t = frame.t_capture_s;
     robots_.assign(robots.begin(), robots.end());
     if (main_ && t - main_->last_seen_s > config_.timeout_s) main_.reset();
     if (challenger_ && t - challenger_->last_seen_s > config_.challenger_timeout_s) challenger_.reset();
+    if (flight_ && t - flight_->last_seen_s > config_.timeout_s) flight_.reset();
     if (frame.balls.empty()) return;
+    if (flight_ && process_flight(frame)) return;
+    resting_ = false;
+    const auto used = process_ground(frame);
+    if (used && !resting_) note_kick_detection(*used, frame.camera_id, t);
+}
+
+void BallTracker::note_kick_detection(const Eigen::Vector2d& z, std::uint32_t camera_id, double t) {
+    if (flight_) return;
+    if (!since_kick_.empty() && t - since_kick_.front().t_s > config_.chip_window_s) return;
+    const auto& cam = camera(camera_id);
+    since_kick_.push_back({t, z, cam.value_or(Eigen::Vector3d::Zero())});
+    refit_kick();
+    if (std::all_of(since_kick_.begin(), since_kick_.end(), [](const SeenBall& s) { return s.camera_m.z() > 0.0; }))
+        try_chip(t);
+}
+
+void BallTracker::refit_kick() {
+    // Just after a kick the filter knows the speed from a prior and two or three detections;
+    // the line through all of them since the kick knows it better. Once the filter has
+    // seen enough it is left alone.
+    const double span = since_kick_.back().t_s - since_kick_.front().t_s;
+    if (!from_rest_ || span < kRefitMinSpan_s || span > kRefitSpan_s) return;
+    Track* track = challenger_ ? &*challenger_ : (main_ ? &*main_ : nullptr);
+    if (track == nullptr) return;
+    const auto line = fit_ground(since_kick_, learnt_slide_decel_, config_.meas_sigma_m);
+    if (!line || line->chi2 > kFitChi2PerDof * std::max(1, line->dof)) return;
+    BallKinematics k;
+    k.pos_m = line->pos_m;
+    k.vel_mps = line->vel_mps;
+    k.spin_vel_mps = track->filter.kinematics().spin_vel_mps;
+    const double sp = config_.meas_sigma_m;
+    const double sv = 2.0 * sp / span + 0.1;
+    track->filter = BallFilter(k, Eigen::Vector4d(sp, sp, sv, sv), track->filter.roll_decel_mps2(),
+                               track->filter.slide_decel_mps2(),
+                               track->filter.covariance().diagonal().tail<2>().cwiseSqrt(), line->t_s);
+}
+
+void BallTracker::try_chip(double t) {
+    if (static_cast<int>(since_kick_.size()) < config_.chip_min_detections) return;
+    const double r = ball_radius_m_;
+    // It left the floor at the kick, just before the first detection: one camera alone
+    // cannot tell a height from a distance along its ray without that.
+    Hop floor;
+    floor.t0_s = since_kick_.front().t_s;
+    Eigen::Matrix<double, 6, 1> loose;
+    loose << 1e3, 1e3, kKickHeightSigma_m, 1e3, 1e3, 1e3;
+    auto fit = fit_hop(since_kick_, floor.t0_s, r, config_.meas_sigma_m, &floor, &loose);
+    if (fit && fit->chi2 > kFitChi2PerDof * std::max(1, fit->dof)) {
+        // One wild detection (the kick's first instant is the hardest) must not hide a chip.
+        const auto miss = [&](const SeenBall& s) {
+            return (seen_from(fit->hop, s.t_s, s.camera_m, r) - s.seen_m).norm();
+        };
+        const auto worst = std::max_element(since_kick_.begin(), since_kick_.end(),
+                                            [&](const SeenBall& a, const SeenBall& b) { return miss(a) < miss(b); });
+        if (miss(*worst) > kOutlierSigmas * config_.meas_sigma_m) {
+            since_kick_.erase(worst);
+            fit = fit_hop(since_kick_, floor.t0_s, r, config_.meas_sigma_m, &floor, &loose);
+        }
+    }
+    const auto ground = fit_ground(since_kick_, learnt_slide_decel_, config_.meas_sigma_m);
+    if (!fit || !ground) return;
+    const Hop& h = fit->hop;
+    // Rising fast, from near the floor, and much better than any ball on the floor.
+    const bool plausible = h.vel_mps.z() >= config_.chip_min_vz_mps && h.pos_m.z() > -0.05 && h.pos_m.z() < 0.25 &&
+                           fit->chi2 <= kFitChi2PerDof * std::max(1, fit->dof);
+    if (!plausible || ground->chi2 - fit->chi2 < config_.chip_chi2_gain) return;
+    flight_ = Flight{h, h, since_kick_, true, t};
+    since_kick_.clear();
+    challenger_.reset();
+    ++stats_.chips;
+}
+
+void BallTracker::land(const Hop& next, double t) {
+    BallKinematics k;
+    k.pos_m = next.pos_m.head<2>();
+    k.vel_mps = next.vel_mps.head<2>();
+    k.spin_vel_mps.setZero();  // it slides off the last hop
+    const double sp = 0.01;
+    main_ = Track{BallFilter(k, Eigen::Vector4d(sp, sp, 0.3, 0.3), learnt_roll_decel_, learnt_slide_decel_,
+                             learnt_sigmas_, next.t0_s),
+                  next.t0_s, config_.confirm_updates, true};
+    main_->filter.predict(t, config_, world());
+    challenger_.reset();
+    flight_.reset();
+    since_kick_.clear();
+}
+
+bool BallTracker::process_flight(const vision::DetectionFrame& frame) {
+    const double t = frame.t_capture_s;
+    Flight& f = *flight_;
+    // Hops that ended before this frame: the next starts where the last landed.
+    while (t > f.hop.landing_s()) {
+        const Hop next = f.hop.bounced(damping(), f.first);
+        if (next.vel_mps.z() < config_.flight_end_vz_mps) {
+            land(next, t);
+            return false;
+        }
+        f.hop = next;
+        f.predicted = next;
+        f.seen.clear();
+        f.first = false;
+    }
+    const auto& cam = camera(frame.camera_id);
+    if (!cam) return true;
+    const Eigen::Vector2d expected = seen_from(f.hop, t, *cam, ball_radius_m_);
+    const vision::BallObservation* best = nullptr;
+    for (const auto& b : frame.balls) {
+        if (best == nullptr || (b.pos_m - expected).norm() < (best->pos_m - expected).norm()) best = &b;
+    }
+    if ((best->pos_m - expected).norm() > config_.flight_gate_m) {
+        if (t - f.last_seen_s <= config_.flight_lost_s) return true;
+        flight_.reset();  // nothing fits it any more: no chip (or it was caught)
+        return false;
+    }
+    f.seen.push_back({t, best->pos_m, *cam});
+    f.last_seen_s = t;
+    ++stats_.updates;
+    std::optional<HopFit> fit;
+    if (f.first) {
+        fit = fit_hop(f.seen, f.hop.t0_s, ball_radius_m_, config_.meas_sigma_m);
+    } else {
+        // A hop starts on the floor where the last one landed; its speeds are the bounce's, roughly.
+        Eigen::Matrix<double, 6, 1> sigmas;
+        sigmas << 0.03, 0.03, 0.005, 0.4, 0.4, 0.4;
+        fit = fit_hop(f.seen, f.hop.t0_s, ball_radius_m_, config_.meas_sigma_m, &f.predicted, &sigmas);
+    }
+    if (fit) f.hop = fit->hop;
+    return true;
+}
+
+std::optional<Eigen::Vector2d> BallTracker::process_ground(const vision::DetectionFrame& frame) {
+    const double t = frame.t_capture_s;
     const BallWorldModel w = world();
     if (main_) main_->filter.predict(t, config_, w);
     if (challenger_) challenger_->filter.predict(t, config_, w);
@@ -142,13 +307,20 @@ void BallTracker::process(const vision::DetectionFrame& frame, std::span<const O
             if (look != KickLook::No && d > main_->filter.sigmas_m(t, config_, config_.kick_gate_sigma)) {
                 challenge(z->pos_m, t, look == KickLook::Away);
             } else {
+                // At rest and nothing else going on: a chip would start from here. (A chip seen
+                // by two cameras is two challengers a frame, neither confirmed: it goes on.)
+                if (!challenger_ && main_->filter.vel_mps().norm() < kAtRest_mps) {
+                    since_kick_.clear();
+                    resting_ = true;
+                    from_rest_ = true;
+                }
                 challenger_.reset();  // the old track holds: the challenger was an outlier
             }
             fuse(*main_, z->pos_m, t);
             learnt_roll_decel_ = main_->filter.roll_decel_mps2();
             learnt_slide_decel_ = main_->filter.slide_decel_mps2();
             learnt_sigmas_ = main_->filter.covariance().diagonal().tail<2>().cwiseSqrt();
-            return;
+            return z->pos_m;
         }
     }
     if (challenger_) {
@@ -162,7 +334,7 @@ void BallTracker::process(const vision::DetectionFrame& frame, std::span<const O
                 challenger_.reset();
                 ++stats_.reinits;
             }
-            return;
+            return z->pos_m;
         }
     }
     const vision::BallObservation& z = main_ ? *nearest(*main_).first : frame.balls.front();
@@ -171,10 +343,11 @@ void BallTracker::process(const vision::DetectionFrame& frame, std::span<const O
         const double reach = config_.max_speed_mps * std::max(0.0, gap) + config_.reach_margin_m;
         if ((z.pos_m - main_->filter.pos_m()).norm() > reach) {
             ++stats_.rejected;
-            return;
+            return std::nullopt;
         }
     }
     challenge(z.pos_m, t);
+    return z.pos_m;
 }
 
 const BallTracker::Track* BallTracker::output() const {
@@ -184,6 +357,30 @@ const BallTracker::Track* BallTracker::output() const {
 }
 
 std::optional<BallEstimate> BallTracker::estimate(double t_s) const {
+    if (flight_ && t_s - flight_->last_seen_s <= config_.timeout_s) {
+        Hop h = flight_->hop;
+        bool first = flight_->first;
+        // Bounded: each hop is lower by the vertical damping (< 1), and low hops end the loop.
+        for (int i = 0; i < 8 && t_s > h.landing_s() && h.vel_mps.z() >= config_.flight_end_vz_mps; ++i) {
+            h = h.bounced(damping(), first);
+            first = false;
+        }
+        const Eigen::Vector3d p = h.pos_at(t_s);
+        const Eigen::Vector3d v = h.vel_at(t_s);
+        BallEstimate e;
+        e.pos_m = p.head<2>();
+        e.vel_mps = v.head<2>();
+        e.spin_vel_mps = e.vel_mps;
+        e.last_seen_s = flight_->last_seen_s;
+        e.roll_decel_mps2 = learnt_roll_decel_;
+        e.slide_decel_mps2 = learnt_slide_decel_;
+        e.in_flight = true;
+        e.height_m = std::max(0.0, p.z());
+        e.vz_mps = v.z();
+        e.landing_m = h.landing_m();
+        e.landing_s = h.landing_s();
+        return e;
+    }
     const Track* track = output();
     if (track == nullptr || t_s - track->last_seen_s > config_.timeout_s) return std::nullopt;
     const BallKinematics k = track->filter.extrapolate(t_s, world());

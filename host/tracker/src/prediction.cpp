@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "rd/tracker/ball_flight.hpp"
 #include "rd/tracker/ball_motion.hpp"
 #include "rd/tracker/robot_filter.hpp"
 
@@ -42,7 +43,25 @@ Estimates predict_ahead(const Estimates& now, double t_target_s, vision::TeamCol
     Estimates out = now;
     const double horizon = std::clamp(t_target_s - now.t_s, 0.0, config.latency.max_horizon_s);
     out.t_s = now.t_s + horizon;
-    if (out.ball) {
+    if (out.ball && out.ball->in_flight) {
+        // In flight: the parabola, and the hops after it.
+        Hop h;
+        h.t0_s = now.t_s;
+        h.pos_m << out.ball->pos_m, out.ball->height_m;
+        h.vel_mps << out.ball->vel_mps, out.ball->vz_mps;
+        const HopDamping d{config.ball.hop_damping_xy_first, config.ball.hop_damping_xy_other,
+                           config.ball.hop_damping_z};
+        // Bounded: the horizon is at most max_horizon_s, and each hop lasts a while or ends the loop.
+        for (int i = 0; i < 8 && out.t_s > h.landing_s() && h.vel_mps.z() >= config.ball.flight_end_vz_mps; ++i)
+            h = h.bounced(d, false);
+        const Eigen::Vector3d p = h.pos_at(out.t_s);
+        const Eigen::Vector3d v = h.vel_at(out.t_s);
+        out.ball->pos_m = p.head<2>();
+        out.ball->vel_mps = v.head<2>();
+        out.ball->spin_vel_mps = out.ball->vel_mps;
+        out.ball->height_m = std::max(0.0, p.z());
+        out.ball->vz_mps = v.z();
+    } else if (out.ball) {
         // The ball's own model as estimated (slide, switch, roll); no walls this far ahead.
         BallParams p;
         p.roll_decel_mps2 = out.ball->roll_decel_mps2;

@@ -19,8 +19,9 @@ void Tracker::process(const vision::DetectionFrame& frame) {
     latest_s_ = std::max(latest_s_.value_or(t), t);
 }
 
-void Tracker::set_geometry(const vision::FieldGeometry& field, const std::optional<vision::BallModels>& models) {
-    ball_.set_geometry(field, models);
+void Tracker::set_geometry(const vision::FieldGeometry& field, const std::optional<vision::BallModels>& models,
+                           std::span<const vision::CameraInfo> cameras) {
+    ball_.set_geometry(field, models, cameras);
     robot_radius_m_ = field.max_robot_radius_m;
 }
 

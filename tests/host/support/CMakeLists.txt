@@ -15,3 +15,9 @@ rd_target_defaults(make_match_log)
 add_executable(play_log_udp play_log_udp.cpp)
 target_link_libraries(play_log_udp PRIVATE rd_log)
 rd_target_defaults(play_log_udp)
+
+# The tracker against the built-in simulator's truth (Bullet, the simulator's SSL-Vision).
+add_library(rd_sim_testkit STATIC sim_ball_scenes.cpp)
+target_include_directories(rd_sim_testkit PUBLIC .)
+target_link_libraries(rd_sim_testkit PUBLIC rd_perception_testkit rd_sim)
+rd_target_defaults(rd_sim_testkit)

@@ -1,4 +1,12 @@
-add_executable(tracker_tests ball_tracker_test.cpp robot_tracker_test.cpp prediction_test.cpp world_tracking_test.cpp)
+add_executable(tracker_tests ball_tracker_test.cpp robot_tracker_test.cpp prediction_test.cpp world_tracking_test.cpp
+    ball_flight_test.cpp)
 target_link_libraries(tracker_tests PRIVATE rd_tracker rd_perception_testkit rd_perception_test_main rd_cpputest)
 rd_target_defaults(tracker_tests)
-rd_add_cpputest(tracker_tests GROUPS BallMotion BallTracker RobotFilter RobotTracker CommandHistory Prediction WorldTracking)
+rd_add_cpputest(tracker_tests GROUPS BallMotion BallTracker BallFlight RobotFilter RobotTracker CommandHistory Prediction
+    WorldTracking)
+
+# Against the built-in simulator's ground truth (Bullet): the issue's targets as tests.
+add_executable(tracker_sim_tests sim_tracking_test.cpp)
+target_link_libraries(tracker_sim_tests PRIVATE rd_sim_testkit rd_perception_test_main rd_cpputest)
+rd_target_defaults(tracker_sim_tests)
+rd_add_cpputest(tracker_sim_tests GROUPS SimTracking)

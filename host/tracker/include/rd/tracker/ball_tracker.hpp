@@ -17,11 +17,19 @@
 // from the robot (as a kick would), else hidden until the next detection agrees with it.
 //
 // The decelerations the filters learn outlive the tracks: the carpet stays the same.
+//
+// Chips (ball_flight.hpp): the detections since a kick from rest are kept; once a flight
+// explains them much better than a ball on the floor, the flight is the output, refitted
+// with every detection that fits it, hop after hop (each hop's start predicted from the
+// last), until the hops are too low to matter and a ground track takes over where the
+// last one lands. Without camera positions in the geometry no chip is recognised.
+#include <array>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "rd/tracker/ball_filter.hpp"
+#include "rd/tracker/ball_flight.hpp"
 #include "rd/tracker/estimates.hpp"
 #include "rd/vision/types.hpp"
 
@@ -32,6 +40,7 @@ struct BallTrackerStats {
     std::uint64_t rejected = 0;    // detections outside every gate and reach
     std::uint64_t challenges = 0;  // challengers started (kicks, unmodelled bounces, reappearances)
     std::uint64_t reinits = 0;     // challengers that became the track (and births)
+    std::uint64_t chips = 0;       // flights recognised
 };
 
 class BallTracker {
@@ -40,8 +49,10 @@ class BallTracker {
 
     // robots: where the robots are at the frame time (the ball bounces off them).
     void process(const vision::DetectionFrame& frame, std::span<const Obstacle> robots = {});
-    // Walls from the field; decelerations and switch from the vision's ball model.
-    void set_geometry(const vision::FieldGeometry& field, const std::optional<vision::BallModels>& models);
+    // Walls from the field; decelerations, switch and hops from the vision's ball models;
+    // the cameras' positions (for chips).
+    void set_geometry(const vision::FieldGeometry& field, const std::optional<vision::BallModels>& models,
+                      std::span<const vision::CameraInfo> cameras = {});
     // The estimate at t_s (>= the last frame time), or nullopt without a live track.
     [[nodiscard]] std::optional<BallEstimate> estimate(double t_s) const;
     [[nodiscard]] const BallTrackerStats& stats() const { return stats_; }
@@ -61,6 +72,24 @@ class BallTracker {
     enum class KickLook : std::uint8_t { No, Near, Away };
     [[nodiscard]] KickLook kick_look(const Track& track, const Eigen::Vector2d& z) const;
     [[nodiscard]] const Track* output() const;
+    struct Flight {
+        Hop hop;
+        Hop predicted;  // this hop as the last one's bounce predicted it (the first: as fitted)
+        std::vector<SeenBall> seen;  // this hop's detections
+        bool first = true;           // the kick's own flight, not a bounce
+        double last_seen_s = 0.0;
+    };
+    // The ground tracks, with the detection used (if any) and whether a kick from rest began.
+    [[nodiscard]] std::optional<Eigen::Vector2d> process_ground(const vision::DetectionFrame& frame);
+    // The flight's part of a frame: true when it took the frame.
+    [[nodiscard]] bool process_flight(const vision::DetectionFrame& frame);
+    // Each detection since a kick from rest: the kick's line refitted, a chip looked for.
+    void note_kick_detection(const Eigen::Vector2d& z, std::uint32_t camera_id, double t);
+    void refit_kick();
+    void try_chip(double t);
+    void land(const Hop& next, double t);
+    [[nodiscard]] HopDamping damping() const;
+    [[nodiscard]] const std::optional<Eigen::Vector3d>& camera(std::uint32_t id) const;
 
     BallConfig config_;
     Walls walls_;
@@ -68,6 +97,11 @@ class BallTracker {
     std::vector<Obstacle> robots_;
     std::optional<Track> main_;
     std::optional<Track> challenger_;
+    std::optional<Flight> flight_;
+    std::vector<SeenBall> since_kick_;
+    bool resting_ = false;    // this frame's detection was of a ball lying still
+    bool from_rest_ = false;  // since_kick_ follows a ball that lay still (not a new ball)
+    std::array<std::optional<Eigen::Vector3d>, vision::kMaxCameraId + 1> cameras_;
     double learnt_roll_decel_;
     double learnt_slide_decel_;
     Eigen::Vector2d learnt_sigmas_;

@@ -18,7 +18,14 @@ struct BallEstimate {
     Eigen::Vector2d spin_vel_mps{0.0, 0.0};
     double roll_decel_mps2 = 0.5;
     double slide_decel_mps2 = 3.0;
-    [[nodiscard]] bool sliding() const { return (vel_mps - spin_vel_mps).norm() > 0.01; }
+    // A chipped ball in flight: pos_m is its centre's floor point, height_m its centre's
+    // height above a ball on the floor, and where and when it next touches down.
+    bool in_flight = false;
+    double height_m = 0.0;
+    double vz_mps = 0.0;
+    std::optional<Eigen::Vector2d> landing_m{};
+    double landing_s = 0.0;
+    [[nodiscard]] bool sliding() const { return !in_flight && (vel_mps - spin_vel_mps).norm() > 0.01; }
 };
 
 struct RobotEstimate {

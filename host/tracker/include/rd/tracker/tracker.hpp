@@ -5,6 +5,7 @@
 // predicting across it.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "rd/tracker/ball_tracker.hpp"
@@ -18,8 +19,10 @@ class Tracker {
     explicit Tracker(const TrackerConfig& config = {}) : config_(config), ball_(config.ball), robots_(config.robot) {}
 
     void process(const vision::DetectionFrame& frame);
-    // The field (walls the ball bounces off) and the vision's ball model, from geometry.
-    void set_geometry(const vision::FieldGeometry& field, const std::optional<vision::BallModels>& models);
+    // The field (walls the ball bounces off), the vision's ball models and the cameras'
+    // positions (chips), from geometry.
+    void set_geometry(const vision::FieldGeometry& field, const std::optional<vision::BallModels>& models,
+                      std::span<const vision::CameraInfo> cameras = {});
     // Estimates at the latest frame time seen.
     [[nodiscard]] Estimates estimates() const;
     [[nodiscard]] double latest_s() const { return latest_s_.value_or(0.0); }
