@@ -48,8 +48,8 @@ void kick_table() {
         std::uint64_t chips = 0;
         for (int phase = 0; phase < 8; ++phase) {
             const double t_kick = 1.0 + 0.002 * phase;
-            const SimBallScene s = sim_kick_scene({0.35, 0.003, 20 + static_cast<std::uint64_t>(phase)},
-                                                  {speed, 0.0, 0.0}, t_kick, 2.2);
+            const SimBallScene s =
+                sim_kick_scene({0.35, 0.003, 20 + static_cast<std::uint64_t>(phase)}, {speed, 0.0, 0.0}, t_kick, 2.2);
             const std::function<bool(double)> windows[] = {
                 [t_kick](double t) { return t >= t_kick && t < t_kick + 0.1; }, sim_after_kick_seen(s, 1),
                 sim_after_kick_seen(s, 2), sim_after_kick_seen(s, 3)};
@@ -76,15 +76,14 @@ void kick_table() {
 void chip_table(double clearance) {
     std::printf(
         "\nSimulator truth, chip kicks from rest (the kicker %.0f cm back), 4 kick instants over a frame period, worst "
-        "of them: position\n(floor plan) in the first 100 ms (all instants / from the first frame that shows it), RMSE from 0.1 s to the first "
+        "of them: position\n(floor plan) in the first 100 ms (all instants / from the first frame that shows it), RMSE "
+        "from 0.1 s to the first "
         "touchdown\n(position, height), landing point predicted 0.15 s after the kick and half-way, RMSE over the hops "
         "after it\n",
         clearance * 100.0);
     std::printf("%-14s %6s | %8s %8s | %7s %7s | %8s %8s | %7s\n", "kick", "flight", "all_mm", "1st_mm", "pos_mm",
                 "h_mm", "land15_mm", "land_mid", "hops_mm");
-    const struct {
-        double speed, angle_deg;
-    } chips[] = {{3.0, 45.0}, {4.0, 45.0}, {5.0, 30.0}, {5.0, 63.4}};
+    const struct { double speed, angle_deg; } chips[] = {{3.0, 45.0}, {4.0, 45.0}, {5.0, 30.0}, {5.0, 63.4}};
     for (const auto& c : chips) {
         const double a = c.angle_deg * 3.14159265358979323846 / 180.0;
         const Eigen::Vector3d kick(c.speed * std::cos(a), 0.0, c.speed * std::sin(a));
@@ -105,9 +104,9 @@ void chip_table(double clearance) {
             flight_s = t_land - t_kick;
             {
                 auto t = sim_tracker(s);
-                worst_all = std::max(
-                    worst_all,
-                    score_sim(t, s, [t_kick](double at) { return at >= t_kick && at < t_kick + 0.1; }).worst_pos_m);
+                worst_all = std::max(worst_all, score_sim(t, s, [t_kick](double at) {
+                                                    return at >= t_kick && at < t_kick + 0.1;
+                                                }).worst_pos_m);
             }
             {
                 auto t = sim_tracker(s);

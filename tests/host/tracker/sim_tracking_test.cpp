@@ -19,9 +19,8 @@ TEST(SimTracking, RollingBeatsTheRawNoise) {
         const SimBallScene s = sim_rolling_scene({decel, 0.003, 5}, {-3.5, -2.0},
                                                  Eigen::Vector2d(0.85, 0.53).normalized() * 2.0, 2.0 / decel);
         auto t = sim_tracker(s);
-        const auto r = score_sim(t, s, [&s](double at) {
-            return at >= 0.6 && s.truth_at(at).vel_mps.head<2>().norm() >= 0.1;
-        });
+        const auto r =
+            score_sim(t, s, [&s](double at) { return at >= 0.6 && s.truth_at(at).vel_mps.head<2>().norm() >= 0.1; });
         CHECK(r.pos_m.n > 200);
         LONGS_EQUAL(0, r.frames_without_ball);
         CHECK(r.pos_m.value() <= 0.6 * r.raw_m.value());
@@ -39,8 +38,8 @@ TEST(SimTracking, KickFromRest) {
     for (const double speed : {3.0, 6.0}) {
         for (int phase = 0; phase < 4; ++phase) {
             const double t_kick = 1.0 + 0.004 * phase;
-            const SimBallScene s = sim_kick_scene({0.35, 0.003, 60 + static_cast<std::uint64_t>(phase)},
-                                                  {speed, 0.0, 0.0}, t_kick, 2.2);
+            const SimBallScene s =
+                sim_kick_scene({0.35, 0.003, 60 + static_cast<std::uint64_t>(phase)}, {speed, 0.0, 0.0}, t_kick, 2.2);
             auto a = sim_tracker(s);
             const auto all = score_sim(a, s, [t_kick](double t) { return t >= t_kick && t < t_kick + 0.1; });
             CHECK(all.pos_m.n > 15);
@@ -67,8 +66,8 @@ TEST(SimTracking, ChipKickFlightAndLanding) {
     const double a = 3.14159265358979323846 / 4.0;
     for (const double speed : {3.0, 5.0}) {
         const double t_kick = 1.0;
-        const SimBallScene s = sim_kick_scene({0.35, 0.003, 70, 0.05}, {speed * std::cos(a), 0.0, speed * std::sin(a)},
-                                              t_kick, 3.5);
+        const SimBallScene s =
+            sim_kick_scene({0.35, 0.003, 70, 0.05}, {speed * std::cos(a), 0.0, speed * std::sin(a)}, t_kick, 3.5);
         CHECK(!s.touchdowns.empty());
         const double t_land = s.touchdowns.front().t_s;
         auto f = sim_tracker(s);

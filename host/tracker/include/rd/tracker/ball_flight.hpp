@@ -18,7 +18,7 @@ inline constexpr double kGravity_mps2 = 9.81;
 
 struct SeenBall {
     double t_s = 0.0;
-    Eigen::Vector2d seen_m{0.0, 0.0};    // the detection
+    Eigen::Vector2d seen_m{0.0, 0.0};         // the detection
     Eigen::Vector3d camera_m{0.0, 0.0, 0.0};  // the camera that made it (z: above the floor; 0: unknown)
 };
 

@@ -74,7 +74,7 @@ class BallTracker {
     [[nodiscard]] const Track* output() const;
     struct Flight {
         Hop hop;
-        Hop predicted;  // this hop as the last one's bounce predicted it (the first: as fitted)
+        Hop predicted;               // this hop as the last one's bounce predicted it (the first: as fitted)
         std::vector<SeenBall> seen;  // this hop's detections
         bool first = true;           // the kick's own flight, not a bounce
         double last_seen_s = 0.0;

@@ -32,13 +32,13 @@ struct BallConfig {
     // Chip kicks (with the cameras' positions from the geometry): after a kick from rest the
     // detections are fitted as a flight and as a ball on the floor; a flight that explains
     // them this much better (chi-square, in units of the noise) and rises this fast is one.
-    double chip_window_s = 0.5;       // tried only this long after the kick
+    double chip_window_s = 0.5;  // tried only this long after the kick
     int chip_min_detections = 6;
     double chip_chi2_gain = 40.0;
     double chip_min_vz_mps = 1.0;
-    double flight_gate_m = 0.05;      // a detection this far from where the flight is seen: not it
-    double flight_lost_s = 0.1;       // no detection fits the flight for this long: it was no chip
-    double flight_end_vz_mps = 0.6;   // hops lower than this (2 cm) are rolling again
+    double flight_gate_m = 0.05;        // a detection this far from where the flight is seen: not it
+    double flight_lost_s = 0.1;         // no detection fits the flight for this long: it was no chip
+    double flight_end_vz_mps = 0.6;     // hops lower than this (2 cm) are rolling again
     double hop_damping_xy_first = 0.7;  // until the vision sends its chip model
     double hop_damping_xy_other = 0.95;
     double hop_damping_z = 0.6;
