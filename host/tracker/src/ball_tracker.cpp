@@ -16,6 +16,7 @@ constexpr double kKickCone = 0.866;          // cos 30 deg
 constexpr double kKickHeightSigma_m = 0.05;  // a chip's height at its first detection
 constexpr double kFitChi2PerDof = 4.0;       // a flight that fits worse than this is none
 constexpr double kOutlierSigmas = 4.0;
+constexpr int kMaxHopsPerFrame = 8;
 constexpr double kRefitSpan_s = 0.04;      // the kick's line refitted over its first detections,
 constexpr double kRefitMinSpan_s = 0.012;  // ... once they span this much (closer, the filter knows better)
 
@@ -241,10 +242,11 @@ void BallTracker::land(const Hop& next, double t) {
 bool BallTracker::process_flight(const vision::DetectionFrame& frame) {
     const double t = frame.t_capture_s;
     Flight& f = *flight_;
-    // Hops that ended before this frame: the next starts where the last landed.
-    while (t > f.hop.landing_s()) {
+    // Hops that ended before this frame: the next starts where the last landed. Bounded:
+    // hops shrink geometrically, so a few more than a frame can hold end on the floor.
+    for (int hops = 0; t > f.hop.landing_s(); ++hops) {
         const Hop next = f.hop.bounced(damping(), f.first);
-        if (next.vel_mps.z() < config_.flight_end_vz_mps) {
+        if (next.vel_mps.z() < config_.flight_end_vz_mps || hops >= kMaxHopsPerFrame) {
             land(next, t);
             return false;
         }
