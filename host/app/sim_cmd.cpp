@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+#include <csignal>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +11,7 @@
 #include "rd/log/log_writer.hpp"
 #include "rd/loop/recorder.hpp"
 #include "rd/sim/match.hpp"
+#include "rd/sim/match_control.hpp"
 #include "rd/sim/scripted_opponent.hpp"
 #include "rd/view/view_link.hpp"
 
@@ -17,6 +20,11 @@ namespace rd::app {
 namespace {
 
 using sim::TeamColor;
+
+constexpr auto kHoldPoll = std::chrono::milliseconds(100);  // a held match looks for Ctrl-C this often
+
+volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT (with the view); the only way a signal may talk to us
+void on_sigint(int) { g_stop = 1; }
 
 const char* color_name(TeamColor t) { return t == TeamColor::Yellow ? "yellow" : "blue"; }
 
@@ -156,6 +164,18 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
     world::WorldStore store;
     std::optional<view::ViewLink> link;
     loop::LoopHooks link_hooks;
+    // The page's pause, step, speed and placements; Ctrl-C ends the match with its result so far.
+    std::optional<sim::MatchControl> control;
+    const auto apply_page = [&] {
+        if (link) link->apply_requests();
+        if (g_stop != 0 && control) control->stop();
+    };
+    if (server) {
+        control.emplace(*field, mc.speed, [&] {
+            server->wait_for_request(kHoldPoll);
+            apply_page();
+        });
+    }
     ControllerHandles handles;
     std::array<sim::TeamSetup, 2> setups;
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
@@ -184,9 +204,7 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
             s.hooks.on_tick = [&](const world::Snapshot& snap, const soccer::Decision& d, const loop::CommandBatch& b) {
                 if (link_hooks.on_tick) link_hooks.on_tick(snap, d, b);
             };
-            s.between_packets = [&] {
-                if (link) link->apply_requests();
-            };
+            s.between_packets = apply_page;
         }
     }
     auto match = sim::Match::create(mc, std::move(setups), ours);
@@ -195,18 +213,20 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         return 1;
     }
     if (server) {
-        // Our colour, robot count and play lock from the page; the simulator's own pause,
-        // step and speed are not settable from it yet.
+        // Our colour, robot count and play lock from the page, and the simulator's controls.
         link.emplace(*server, "sim",
-                     view::ViewTargets{&match.value()->pipeline(ours), handles.engine, nullptr, handles.plays}, store);
+                     view::ViewTargets{&match.value()->pipeline(ours), handles.engine, nullptr, handles.plays, &*control},
+                     store);
+        link->set_timeline(static_cast<std::int64_t>(sim::kEpoch_s) * 1'000'000'000, o.duration_s);
         link_hooks = link->hooks();
+        std::signal(SIGINT, on_sigint);
     }
     auto progress = [&](const sim::Progress& p) {
         if (o.quiet) return;
         fmt::print(stderr, "t {:7.1f} s  yellow {} : {} blue  {} / {}  {:.1f}x real time\n", p.t_s, p.yellow, p.blue,
                    referee::name(p.stage), referee::name(p.command), p.wall_s > 0.0 ? p.t_s / p.wall_s : 0.0);
     };
-    auto result = match.value()->run(progress);
+    auto result = match.value()->run(progress, control ? &*control : nullptr);
     if (!result) {
         fmt::print(stderr, "rd sim: {}\n", result.message());
         return 1;

@@ -11,11 +11,13 @@ rd_target_defaults(rd_sim_physics)
 add_library(rd_sim STATIC
     src/game_controller.cpp
     src/match.cpp
+    src/match_control.cpp
     src/match_stats.cpp
     src/scripted_opponent.cpp
     src/team_host.cpp
     src/udp_sender.cpp
     src/vision_emitter.cpp)
 target_include_directories(rd_sim PUBLIC include)
-target_link_libraries(rd_sim PUBLIC rd_sim_physics rd_loop rd_radio rd_referee rd_vision rd_soccer_decision rd_config)
+target_link_libraries(rd_sim PUBLIC rd_sim_physics rd_loop rd_radio rd_referee rd_vision rd_soccer_decision rd_config
+                      PRIVATE fmt::fmt)
 rd_target_defaults(rd_sim)

@@ -21,6 +21,6 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp
 add_library(rd_view STATIC src/view_message.cpp src/view_request.cpp src/view_server.cpp src/view_link.cpp
                     ${CMAKE_CURRENT_BINARY_DIR}/assets.cpp)
 target_include_directories(rd_view PUBLIC include)
-target_link_libraries(rd_view PUBLIC rd_loop rd_soccer rd_perception rd_config
+target_link_libraries(rd_view PUBLIC rd_loop rd_soccer rd_perception rd_config rd_sim
                       PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads fmt::fmt)
 rd_target_defaults(rd_view)

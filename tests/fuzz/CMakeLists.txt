@@ -79,3 +79,5 @@ file(COPY ${PROJECT_SOURCE_DIR}/tests/data/fuzz/log_seek_wrapping_index_offset.b
 rd_add_fuzzer(fuzz_view_request view_request_fuzz.cpp LIBS rd_view MAX_LEN 1024 RUNS 100000)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_view_request.corpus/seed_settings.json
      "{\"team_color\": \"blue\", \"max_robots\": 3, \"play_lock\": \"defend\", \"playback\": \"step\", \"seek_s\": 2.5}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_view_request.corpus/seed_sim.json
+     "{\"speed\": 0.25, \"place_ball\": [1.5, -2], \"place_robot\": {\"team\": \"blue\", \"id\": 3, \"pos_m\": [0, 1], \"theta_rad\": 1.5}}")

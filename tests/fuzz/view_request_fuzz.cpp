@@ -1,5 +1,5 @@
 // The settings a page sends (POST /api/settings): any bytes must be refused with a reason
-// or give requests whose values are in range; a play name taken from them goes back out
+// or give requests whose values are in range (speeds, places, robot ids); a play name taken from them goes back out
 // in the view's message, which must still be JSON.
 #include <cmath>
 #include <cstddef>
@@ -25,6 +25,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             std::abort();
         }
         if (r.kind == RequestKind::Seek && !(std::isfinite(r.seek_s) && r.seek_s >= 0.0)) std::abort();
+        if (r.kind == RequestKind::Speed &&
+            !(r.speed == 0.0 || (r.speed >= rd::view::kMinSpeed && r.speed <= rd::view::kMaxSpeed))) {
+            std::abort();
+        }
+        if ((r.kind == RequestKind::PlaceBall || r.kind == RequestKind::PlaceRobot) && !r.pos_m.allFinite()) std::abort();
+        if (r.kind == RequestKind::PlaceRobot &&
+            (r.robot_id > rd::view::kMaxRobotId || (r.theta_rad && !std::isfinite(*r.theta_rad)))) {
+            std::abort();
+        }
         if (r.kind == RequestKind::PlayLock && r.play) {
             if (r.play->empty()) std::abort();
             status->play_lock = r.play;

@@ -12,6 +12,14 @@ CASE:
             which play it plays)
   playback  a replay paused and stepped from the page advances one frame; a seek moves it
   fps       frames per second the page keeps with 2 x 11 robots and routes drawn (printed)
+  field     the field drawn from the geometry's own lines and arcs (a line and an arc the
+            log sends, nothing where the sizes alone would draw); zoom (the wheel) and pan
+            (a drag) move a robot on the screenshot by the amount expected; flip mirrors it
+  sim       rd sim with the view: the match in the page, a play lock from the page
+  sim-controls  rd sim paced, paused, stepped and placed from the page: the speed sets the
+            rate simulated time goes at, a pause stops it (on the page and on the host's
+            own stream), a step moves it one vision frame, the ball and a robot dragged on
+            the field are where the simulator's next vision frame sees them (sim-controls.png)
 """
 import argparse
 import json
@@ -22,9 +30,12 @@ import signal
 import subprocess
 import sys
 import time
+import urllib.request
 
 from PIL import Image
 from selenium import webdriver
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import Select
@@ -100,6 +111,53 @@ def frame(driver):
 
 def console_errors(driver):
     return [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def host_frame(rd):
+    """The newest frame from rd itself (GET /api/frame), not through the page."""
+    with urllib.request.urlopen(rd.url + "api/frame", timeout=5) as r:
+        return json.loads(r.read())
+
+
+def page_point(driver, x, y):
+    return driver.execute_script("return window.rdView.pagePoint(arguments[0], arguments[1]);", x, y)
+
+
+def screenshot(driver, path):
+    driver.save_screenshot(path)
+    return Image.open(path).convert("RGB")
+
+
+def is_yellow(p):
+    return p[0] > 200 and p[1] > 170 and p[2] < 90
+
+
+def is_white(p):
+    return min(p) > 200
+
+
+def is_green(p):
+    return p[1] > p[0] + 40 and p[1] > p[2] + 40
+
+
+def blob_centre(image, around, radius, is_color):
+    """The centre of the bounding box of is_color pixels within radius px of around."""
+    cx, cy = int(round(around[0])), int(round(around[1]))
+    xs, ys = [], []
+    for y in range(max(0, cy - radius), min(image.height, cy + radius + 1)):
+        for x in range(max(0, cx - radius), min(image.width, cx + radius + 1)):
+            if is_color(image.getpixel((x, y))):
+                xs.append(x)
+                ys.append(y)
+    if len(xs) < 20:
+        return None
+    return ((min(xs) + max(xs)) / 2, (min(ys) + max(ys)) / 2)
+
+
+def near_line(image, x, y):
+    """A line 2 px wide may fall between pixels: the brightest within a pixel of the point."""
+    return max((image.getpixel((int(round(x)) + dx, int(round(y)) + dy)) for dx in (-1, 0, 1) for dy in (-1, 0, 1)),
+               key=min)
 
 
 def make_log(args, path, *extra):
@@ -297,9 +355,228 @@ def case_sim(args, driver):
         rd.stop()
 
 
+def case_field(args, driver):
+    # The log's geometry has one line and one arc (vision frame = our team frame: yellow
+    # defends -x) and no others: the half-way line and the touch lines its sizes would give
+    # must not be drawn, the upper half of the arc (a1 0, a2 pi) must, its lower half not.
+    line = ((-5.0, -4.0), (-1.0, -1.0))
+    arc_c, arc_r = (3.0, -2.0), 1.0
+    log = make_log(args, os.path.join(args.work, "field.log"), "6", "--alone", "--place", "yellow,3,2.0,1.0",
+                   "--line", "-5,-4,-1,-1", "--arc", f"{arc_c[0]},{arc_c[1]},{arc_r},0,{math.pi}")
+    rd = Rd([args.rd, "replay", log], args.work, "field")
+    try:
+        driver.get(rd.url)
+        wait_for("a frame with the log's markings", lambda: (lambda f: f if f and f["snapshot"] and f["snapshot"]["field"]
+                                                             ["markings"] and any(r["id"] == 3 for r in f["snapshot"]["ours"])
+                                                             else None)(frame(driver)))
+        markings = frame(driver)["snapshot"]["field"]["markings"]
+        check(len(markings["lines"]) == 1 and len(markings["arcs"]) == 1, f"one line and one arc: {markings}")
+        time.sleep(0.5)
+        image = screenshot(driver, os.path.join(args.work, "field.png"))
+        scale = driver.execute_script("return window.rdView.camera.scale;")
+        (x1, y1), (x2, y2) = line
+        length = math.hypot(x2 - x1, y2 - y1)
+        nx, ny = -(y2 - y1) / length, (x2 - x1) / length  # the line's normal
+        for k in range(1, 10):
+            t = k / 10
+            x, y = x1 + t * (x2 - x1), y1 + t * (y2 - y1)
+            p = near_line(image, *page_point(driver, x, y))
+            check(is_white(p), f"the log's line at ({x:.2f}, {y:.2f}) m: {p}")
+            p = image.getpixel(tuple(round(v) for v in page_point(driver, x + 0.15 * nx, y + 0.15 * ny)))
+            check(is_green(p), f"0.15 m beside the line: {p}")
+        for deg in (10, 45, 90, 135, 170):
+            a = math.radians(deg)
+            p = near_line(image, *page_point(driver, arc_c[0] + arc_r * math.cos(a), arc_c[1] + arc_r * math.sin(a)))
+            check(is_white(p), f"the arc at {deg} degrees: {p}")
+        for deg in (-30, -90, -150):
+            a = math.radians(deg)
+            p = near_line(image, *page_point(driver, arc_c[0] + arc_r * math.cos(a), arc_c[1] + arc_r * math.sin(a)))
+            check(is_green(p), f"no arc at {deg} degrees (a1 0 to a2 pi only): {p}")
+        for what, x, y in (("half-way line", 0.0, 2.0), ("touch line", -3.0, 4.5), ("centre circle", 0.0, -0.5)):
+            p = near_line(image, *page_point(driver, x, y))
+            check(is_green(p), f"no {what} at ({x}, {y}) m (the log sent lines, not that one): {p}")
+
+        # The robot on the screenshot, before and after zoom, pan and flip.
+        canvas = driver.find_element(By.ID, "field")
+        rect = driver.execute_script("const r = arguments[0].getBoundingClientRect(); "
+                                     "return [r.left, r.top, r.width, r.height];", canvas)
+        centre = (rect[0] + rect[2] / 2, rect[1] + rect[3] / 2)
+
+        def robot_on(image, expected):
+            c = blob_centre(image, expected, int(0.2 * driver.execute_script("return window.rdView.camera.scale;")) + 6,
+                            is_yellow)
+            check(c is not None, f"a yellow robot near page {expected}")
+            return c
+
+        before = robot_on(image, page_point(driver, 2.0, 1.0))
+        # Zoom: a wheel of -400 px round the field's point (1, 0) m: the zoom goes to e^0.4 and
+        # that point stays; the robot's distance from it grows by e^0.4.
+        fixed = tuple(round(v) for v in page_point(driver, 1.0, 0.0))  # the wheel's point is a whole pixel
+        ActionChains(driver).scroll_from_origin(ScrollOrigin.from_viewport(*fixed), 0, -400).perform()
+        wait_for("the zoom", lambda: driver.execute_script("return window.rdView.camera.zoom;") > 1.01)
+        time.sleep(0.3)
+        zoom = driver.execute_script("return window.rdView.camera.zoom;")
+        check(abs(zoom - math.exp(0.4)) < 0.01, f"zoom {zoom:.4f}, expected e^0.4 = {math.exp(0.4):.4f}")
+        image = screenshot(driver, os.path.join(args.work, "field-zoomed.png"))
+        expected = (fixed[0] + (before[0] - fixed[0]) * zoom, fixed[1] + (before[1] - fixed[1]) * zoom)
+        zoomed = robot_on(image, expected)
+        check(math.dist(zoomed, expected) < 3, f"zoomed: the robot at {zoomed}, expected {expected}")
+        check(math.dist(zoomed, before) > 40, f"the zoom moved the robot ({before} -> {zoomed})")
+        # Pan: a drag of (+120, -80) px on an empty part of the field moves it as much.
+        start = page_point(driver, -2.0, 2.0)
+        drag(driver, start, (start[0] + 120, start[1] - 80))
+        time.sleep(0.3)
+        image = screenshot(driver, os.path.join(args.work, "field-panned.png"))
+        expected = (zoomed[0] + 120, zoomed[1] - 80)
+        panned = robot_on(image, expected)
+        check(math.dist(panned, expected) < 2, f"panned: the robot at {panned}, expected {expected}")
+        # Flip (zoom and pan reset): the robot mirrored through the canvas's centre.
+        driver.find_element(By.ID, "reset_view").click()
+        driver.find_element(By.ID, "flip").click()
+        time.sleep(0.3)
+        image = screenshot(driver, os.path.join(args.work, "field-flipped.png"))
+        expected = (2 * centre[0] - before[0], 2 * centre[1] - before[1])
+        flipped = robot_on(image, expected)
+        check(math.dist(flipped, expected) < 2, f"flipped: the robot at {flipped}, expected {expected}")
+        check(is_green(image.getpixel(tuple(round(v) for v in before))), "nothing left where it was")
+        p = near_line(image, *page_point(driver, x1 + 0.5 * (x2 - x1), y1 + 0.5 * (y2 - y1)))
+        check(is_white(p), f"the line flipped with it: {p}")
+        errors = console_errors(driver)
+        check(not errors, f"console errors: {errors}")
+        print(f"field: {scale:.1f} px/m; robot at page {before}; zoom e^0.4 round {fixed} -> {zoomed}; "
+              f"pan (+120, -80) -> {panned}; flip -> {flipped}")
+    finally:
+        rd.stop()
+
+
+def sim_time(driver):
+    f = frame(driver)
+    return f["timeline"]["t_s"] if f and f["timeline"] and f["snapshot"] else None
+
+
+def rate(driver, seconds):
+    """Simulated seconds per wall second, from the page's frames over `seconds`."""
+    t0, s0 = time.monotonic(), sim_time(driver)
+    time.sleep(seconds)
+    t1, s1 = time.monotonic(), sim_time(driver)
+    return (s1 - s0) / (t1 - t0)
+
+
+def drag(driver, frm, to):
+    """Mouse down at page point frm, moved in steps, let go at page point to."""
+    actions = ActionChains(driver, duration=20)
+    actions.w3c_actions.pointer_action.move_to_location(round(frm[0]), round(frm[1]))
+    actions.w3c_actions.pointer_action.pointer_down()
+    for k in range(1, 6):
+        actions.w3c_actions.pointer_action.move_to_location(round(frm[0] + (to[0] - frm[0]) * k / 5),
+                                                            round(frm[1] + (to[1] - frm[1]) * k / 5))
+    actions.w3c_actions.pointer_action.pointer_up()
+    actions.perform()
+
+
+def case_sim_controls(args, driver):
+    # One camera over the whole field: each vision frame is one packet, one snapshot, and its
+    # raw detections are everything the vision saw then.
+    rd = Rd([args.rd, "sim", "--duration", "120", "--speed", "1", "--seed", "3", "--quiet", "--playbook", args.playbook,
+             "--camera-columns", "1", "--camera-rows", "1"], args.work, "sim-controls")
+    try:
+        driver.get(rd.url)
+        f = wait_for("a frame of the match", lambda: (lambda f: f if f and f["decision"] else None)(frame(driver)), 30)
+        check(f["status"]["speed"] == 1 and f["timeline"] and not f["timeline"]["paused"], f"running at 1x: {f['status']}")
+        check(driver.find_element(By.ID, "playback_title").text == "Simulator", "the simulator's controls shown")
+        check(not driver.find_element(By.ID, "timeline").is_displayed(), "no seeking in a simulation")
+        # Speed: the rate simulated time goes at, measured on the page's frames.
+        speed = Select(driver.find_element(By.ID, "speed"))
+        rates = {}
+        for value in ("1", "0.25", "0"):
+            speed.select_by_value(value)
+            wait_for(f"speed {value}", lambda: frame(driver)["status"]["speed"] == float(value))
+            time.sleep(0.5)
+            rates[value] = rate(driver, 3.0)
+        print("simulated seconds per wall second: " + ", ".join(f"{k}x {v:.3f}" for k, v in rates.items()))
+        check(0.2 < rates["0.25"] < 0.3, f"at 0.25x: {rates['0.25']:.3f}")
+        check(rates["1"] > 2.5 * rates["0.25"], f"1x ({rates['1']:.3f}) against 0.25x ({rates['0.25']:.3f})")
+        check(rates["1"] < 1.1, f"1x is not faster than real time: {rates['1']:.3f}")
+        check(rates["0"] > 1.2 * rates["1"], f"as fast as possible ({rates['0']:.3f}) against 1x ({rates['1']:.3f})")
+        speed.select_by_value("1")
+        # Pause: simulated time stops, on the page and on the host's own stream.
+        driver.find_element(By.ID, "pause").click()
+        wait_for("paused", lambda: frame(driver)["timeline"]["paused"])
+        time.sleep(0.3)
+        held, held_host = frame(driver), host_frame(rd)
+        time.sleep(1.0)
+        later, later_host = frame(driver), host_frame(rd)
+        check(later["snapshot"]["sequence"] == held["snapshot"]["sequence"], "paused: the page's frame stays")
+        check(later_host["snapshot"]["t_capture_s"] == held_host["snapshot"]["t_capture_s"] and
+              later_host["timeline"]["t_s"] == held_host["timeline"]["t_s"], "paused: the host's newest frame stays")
+        check(later_host["timeline"]["t_s"] == held["timeline"]["t_s"], "the page shows the host's newest frame")
+        # Step: one vision frame (60 Hz: 16 or 17 ms of simulated time), then held again.
+        steps = []
+        for _ in range(3):
+            before = host_frame(rd)
+            driver.find_element(By.ID, "step").click()
+            wait_for("a step", lambda: host_frame(rd)["snapshot"]["sequence"] != before["snapshot"]["sequence"])
+            time.sleep(0.5)
+            after = host_frame(rd)
+            check(frame(driver)["snapshot"]["sequence"] == after["snapshot"]["sequence"], "the page has the step")
+            dt = after["timeline"]["t_s"] - before["timeline"]["t_s"]
+            dcapture = after["snapshot"]["t_capture_s"] - before["snapshot"]["t_capture_s"]
+            check(after["snapshot"]["sequence"] == before["snapshot"]["sequence"] + 1, "one snapshot on")
+            check(0.0155 < dt < 0.0175 and 0.0155 < dcapture < 0.0175,
+                  f"one frame on: {dt * 1000:.2f} ms received, {dcapture * 1000:.2f} ms captured")
+            check(after["timeline"]["paused"], "still paused")
+            steps.append((after["snapshot"]["sequence"] - before["snapshot"]["sequence"], dt))
+        print("steps (snapshots, simulated ms): " + "; ".join(f"{n}, {dt * 1000:.1f}" for n, dt in steps))
+        # The ball dragged to (1, -1.5) m: the next vision frame sees it there.
+        f = frame(driver)
+        ball = f["snapshot"]["ball"]["pos_m"]
+        target = (1.0, -1.5)
+        drag(driver, page_point(driver, *ball), page_point(driver, *target))
+        f = wait_for("the ball seen where it was put", lambda: (lambda f: f if f["snapshot"]["detections"]["balls"] and min(
+            math.dist(b["pos_m"], target) for b in f["snapshot"]["detections"]["balls"]) < 0.5 else None)(frame(driver)))
+        seen = min((b["pos_m"] for b in f["snapshot"]["detections"]["balls"]), key=lambda p: math.dist(p, target))
+        check(math.dist(seen, target) < 0.03, f"the vision sees the ball at {seen}, put at {target}")
+        check(f["timeline"]["paused"], "still paused after the placement's frame")
+        # The tracker takes it some frames later, stepped: a jump is not the ball until a ball at
+        # 10 m/s could have gone that far unseen (its track dies after 1 s unseen: 59 frames).
+        for tracker_frames in range(60):
+            if f["snapshot"]["ball"] and math.dist(f["snapshot"]["ball"]["pos_m"], target) < 0.03:
+                break
+            seq = f["snapshot"]["sequence"]
+            driver.find_element(By.ID, "step").click()
+            f = wait_for("a step", lambda: (lambda g: g if g["snapshot"]["sequence"] != seq else None)(frame(driver)))
+        tracked_ball = f["snapshot"]["ball"]["pos_m"]
+        check(math.dist(tracked_ball, target) < 0.03, f"the tracked ball at {tracked_ball}, put at {target}")
+        # One of our robots, clear of the ball, dragged to (-1, 1) m.
+        robot = next(r for r in f["snapshot"]["ours"] if math.dist(r["pos_m"], tracked_ball) > 0.3)
+        target_robot = (-1.0, 1.0)
+        drag(driver, page_point(driver, *robot["pos_m"]), page_point(driver, *target_robot))
+        f = wait_for(f"robot {robot['id']} seen where it was put", lambda: (lambda f: f if any(
+            r["id"] == robot["id"] and math.dist(r["pos_m"], target_robot) < 0.3 for r in f["snapshot"]["detections"]["ours"])
+            else None)(frame(driver)))
+        seen_robot = next(r["pos_m"] for r in f["snapshot"]["detections"]["ours"] if r["id"] == robot["id"] and
+                          math.dist(r["pos_m"], target_robot) < 0.3)
+        check(math.dist(seen_robot, target_robot) < 0.05, f"the vision sees robot {robot['id']} at {seen_robot}")
+        time.sleep(0.5)
+        shot = os.path.join(args.work, "sim-controls.png")
+        driver.save_screenshot(shot)
+        # Played on: simulated time goes again.
+        t_paused = frame(driver)["timeline"]["t_s"]
+        driver.find_element(By.ID, "resume").click()
+        wait_for("playing again", lambda: sim_time(driver) > t_paused + 0.5)
+        errors = console_errors(driver)
+        check(not errors, f"console errors: {errors}")
+        print(f"ball put at {target}: vision {seen[0]:.3f}, {seen[1]:.3f} in the placement's frame, tracker "
+              f"{tracked_ball[0]:.3f}, {tracked_ball[1]:.3f} {tracker_frames} frames later; robot {robot['id']} from "
+              f"{robot['pos_m'][0]:.2f}, {robot['pos_m'][1]:.2f} put at {target_robot}: vision {seen_robot[0]:.3f}, "
+              f"{seen_robot[1]:.3f}; screenshot {shot}")
+    finally:
+        rd.stop()
+
+
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("case", choices=["page", "settings", "playback", "fps", "sim"])
+    p.add_argument("case", choices=["page", "settings", "playback", "fps", "field", "sim", "sim-controls"])
     p.add_argument("--rd", required=True)
     p.add_argument("--make-log", required=True)
     p.add_argument("--playbook", required=True)
@@ -309,7 +586,7 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     driver = browser(args.work)
     try:
-        globals()[f"case_{args.case}"](args, driver)
+        globals()[f"case_{args.case.replace('-', '_')}"](args, driver)
     except Failure as e:
         print(f"FAIL: {e}", file=sys.stderr)
         return 1

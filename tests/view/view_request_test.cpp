@@ -34,6 +34,35 @@ TEST(ViewRequest, EverySettingAPageMaySend) {
     LONGS_EQUAL(0, view::parse_requests("{}").value().size());
 }
 
+TEST(ViewRequest, ASimulationsSpeedAndPlacements) {
+    const auto r = view::parse_requests(
+        R"({"speed": 0.25, "place_ball": [1.5, -2.25],
+            "place_robot": {"team": "blue", "id": 15, "pos_m": [-3, 0.5], "theta_rad": 1.25}})");
+    CHECK(r.ok());
+    const auto& v = r.value();
+    LONGS_EQUAL(3, v.size());
+    CHECK(v[0].kind == RequestKind::PlaceBall);
+    DOUBLES_EQUAL(1.5, v[0].pos_m.x(), 0.0);
+    DOUBLES_EQUAL(-2.25, v[0].pos_m.y(), 0.0);
+    CHECK(v[1].kind == RequestKind::PlaceRobot);
+    CHECK(v[1].color == vision::TeamColor::Blue);
+    LONGS_EQUAL(15, v[1].robot_id);
+    DOUBLES_EQUAL(-3.0, v[1].pos_m.x(), 0.0);
+    DOUBLES_EQUAL(0.5, v[1].pos_m.y(), 0.0);
+    DOUBLES_EQUAL(1.25, *v[1].theta_rad, 0.0);
+    CHECK(v[2].kind == RequestKind::Speed);
+    DOUBLES_EQUAL(0.25, v[2].speed, 0.0);
+    // As fast as possible, the range's ends; a robot's heading may be left out (kept).
+    DOUBLES_EQUAL(0.0, view::parse_requests(R"({"speed": 0})").value()[0].speed, 0.0);
+    DOUBLES_EQUAL(0.1, view::parse_requests(R"({"speed": 0.1})").value()[0].speed, 0.0);
+    DOUBLES_EQUAL(100.0, view::parse_requests(R"({"speed": 100})").value()[0].speed, 0.0);
+    const auto kept = view::parse_requests(R"({"place_robot": {"id": 0, "pos_m": [0, 0], "team": "yellow"}})");
+    CHECK(kept.ok());
+    CHECK(kept.value()[0].color == vision::TeamColor::Yellow);
+    LONGS_EQUAL(0, kept.value()[0].robot_id);
+    CHECK_FALSE(kept.value()[0].theta_rad.has_value());
+}
+
 TEST(ViewRequest, AnythingWrongRefusesTheWholeRequestWithTheReason) {
     const struct {
         const char* json;
@@ -53,6 +82,26 @@ TEST(ViewRequest, AnythingWrongRefusesTheWholeRequestWithTheReason) {
         {R"({"seek_s": -1})", "seek_s: expected a number of seconds, 0 or more"},
         {R"({"seek_s": "1"})", "seek_s: expected a number of seconds, 0 or more"},
         {R"({"max_robots": 3, "colour": "blue"})", "unknown setting 'colour'"},
+        {R"({"speed": 0.05})", "speed: expected x real time from 0.1 to 100, or 0 (as fast as possible)"},
+        {R"({"speed": 101})", "speed: expected x real time from 0.1 to 100"},
+        {R"({"speed": -1})", "speed: expected x real time"},
+        {R"({"speed": "fast"})", "speed: expected x real time"},
+        {R"({"place_ball": [1]})", "place_ball: expected [x, y] in metres"},
+        {R"({"place_ball": [1, 2, 3]})", "place_ball: expected [x, y] in metres"},
+        {R"({"place_ball": [1, "2"]})", "place_ball: expected [x, y] in metres"},
+        {R"({"place_ball": {"x": 1, "y": 2}})", "place_ball: expected [x, y] in metres"},
+        {R"({"place_robot": [1, 2]})", "place_robot: expected {\"team\""},
+        {R"({"place_robot": {"team": "blue", "id": 1}})", "place_robot: expected"},
+        {R"({"place_robot": {"team": "blue", "pos_m": [0, 0]}})", "place_robot: expected"},
+        {R"({"place_robot": {"id": 1, "pos_m": [0, 0]}})", "place_robot: expected"},
+        {R"({"place_robot": {"team": "red", "id": 1, "pos_m": [0, 0]}})", "('team' is not that)"},
+        {R"({"place_robot": {"team": "blue", "id": 16, "pos_m": [0, 0]}})", "('id' is not that)"},
+        {R"({"place_robot": {"team": "blue", "id": -1, "pos_m": [0, 0]}})", "('id' is not that)"},
+        {R"({"place_robot": {"team": "blue", "id": 1.5, "pos_m": [0, 0]}})", "('id' is not that)"},
+        {R"({"place_robot": {"team": "blue", "id": 1, "pos_m": [0]}})", "('pos_m' is not that)"},
+        {R"({"place_robot": {"team": "blue", "id": 1, "pos_m": [0, 0], "theta_rad": "up"}})",
+         "('theta_rad' is not that)"},
+        {R"({"place_robot": {"team": "blue", "id": 1, "pos_m": [0, 0], "heading": 1}})", "('heading' is not that)"},
     };
     for (const auto& c : cases) {
         const auto r = view::parse_requests(c.json);

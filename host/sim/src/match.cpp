@@ -106,6 +106,45 @@ void Match::place_start() {
     }
 }
 
+void Match::steer(MatchControl& control, Pace& pace) {
+    bool held = false;
+    for (;;) {
+        const std::vector<Placement> placements = control.take_placements();
+        for (const Placement& p : placements) place(p);
+        // Held: the frames captured before it (on their way) and one captured after it.
+        if (!placements.empty() && control.paused())
+            for (std::size_t i = 0; i <= captures_in_flight(); ++i) control.step();
+        if (!control.holding()) break;
+        held = true;
+        control.wait_while_held();
+    }
+    if (held) pace = {std::chrono::steady_clock::now(), world_->now_ns(), control.speed()};
+}
+
+std::size_t Match::captures_in_flight() const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < vision_pending_.size(); ++i)
+        if (i == 0 || vision_pending_[i].deliver_ns != vision_pending_[i - 1].deliver_ns) ++n;
+    return n;
+}
+
+void Match::place(const Placement& p) {
+    if (!p.robot_team) {
+        world_->physics().place_ball({p.pos_m.x(), p.pos_m.y(), 0.0}, {0.0, 0.0, 0.0});
+        return;
+    }
+    const double theta = p.theta_rad.value_or(world_->robot_state(*p.robot_team, p.robot_id).theta_rad);
+    world_->place_robot(*p.robot_team, p.robot_id, p.pos_m, theta);
+}
+
+void Match::keep_pace(Pace& pace, double speed, std::int64_t now_ns) const {
+    if (speed != pace.speed) pace = {std::chrono::steady_clock::now(), now_ns, speed};
+    if (speed <= 0.0 || now_ns % (10 * kMsNs) != 0) return;
+    const double ahead_s = static_cast<double>(now_ns - pace.sim_ns) * 1e-9 / speed;
+    std::this_thread::sleep_until(pace.wall + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                  std::chrono::duration<double>(ahead_s)));
+}
+
 const std::vector<TruthRobot>& Match::truth() {
     truth_.clear();
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue})
@@ -127,6 +166,8 @@ Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
     };
     std::size_t due = 0;
     while (due < vision_pending_.size() && vision_pending_[due].deliver_ns <= now_ns) ++due;
+    // Before the teams read it: a step asked for while they do is for the next frame.
+    if (due > 0 && control_ != nullptr) control_->on_frame();
     for (std::size_t i = 0; i < due; ++i)
         if (auto s = send_all(vision_pending_[i], vision_out_, publish_vision_); !s) return s;
     vision_pending_.erase(vision_pending_.begin(), vision_pending_.begin() + static_cast<std::ptrdiff_t>(due));
@@ -165,12 +206,17 @@ void Match::watch_latency(std::int64_t now_ns) {
     }
 }
 
-Result<MatchResult, MatchError> Match::run(const std::function<void(const Progress&)>& progress) {
+Result<MatchResult, MatchError> Match::run(const std::function<void(const Progress&)>& progress,
+                                           MatchControl* control) {
     const auto wall_start = std::chrono::steady_clock::now();
     const auto end_ns = static_cast<std::int64_t>(std::llround(config_.duration_s * 1e9)) + 2'000'000'000;
     double next_progress_s = config_.progress_every_s;
     std::vector<std::uint8_t> cut_done(cuts_.size(), 0);
+    control_ = control;
+    Pace pace{wall_start, 0, control ? control->speed() : config_.speed};
     while (!gc_->finished() && world_->now_ns() < end_ns) {
+        if (control) steer(*control, pace);
+        if (control && control->stopped()) break;
         world_->step_ms();
         const std::int64_t now = world_->now_ns();
         const double t_s = static_cast<double>(now) * 1e-9;
@@ -233,9 +279,9 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
             progress({t_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
                       m.yellow.score, m.blue.score, m.stage, m.command});
         }
-        if (config_.speed > 0.0 && now % (10 * kMsNs) == 0)
-            std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(t_s / config_.speed));
+        keep_pace(pace, control ? control->speed() : config_.speed, now);
     }
+    control_ = nullptr;
     for (auto& team : teams_) team->finish();
     MatchResult out;
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {

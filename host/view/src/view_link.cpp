@@ -1,5 +1,7 @@
 #include "rd/view/view_link.hpp"
 
+#include <numbers>
+
 namespace rd::view {
 
 ViewLink::ViewLink(ViewServer& server, std::string source, ViewTargets targets, const world::WorldStore& store)
@@ -34,7 +36,8 @@ std::optional<Timeline> ViewLink::timeline(const world::Snapshot* s) const {
     Timeline t;
     if (s != nullptr) t.t_s = static_cast<double>(s->receive_ns - *first_ns_) * 1e-9;
     t.end_s = end_s_;
-    t.paused = targets_.playback != nullptr && targets_.playback->paused();
+    t.paused = (targets_.playback != nullptr && targets_.playback->paused()) ||
+               (targets_.simulator != nullptr && targets_.simulator->paused());
     t.at_end = at_end_;
     return t;
 }
@@ -68,7 +71,17 @@ std::string ViewLink::apply(const ViewRequest& r) {
         case RequestKind::Pause:
         case RequestKind::Resume:
         case RequestKind::Step:
-        case RequestKind::Seek: break;
+        case RequestKind::Seek:
+        case RequestKind::Speed:
+        case RequestKind::PlaceBall:
+        case RequestKind::PlaceRobot: break;
+    }
+    if (targets_.simulator != nullptr) return apply_to_simulator(r);
+    switch (r.kind) {
+        case RequestKind::Speed: return "speed: only a simulation (rd sim) has a pace to set";
+        case RequestKind::PlaceBall: return "place_ball: only in a simulation (rd sim)";
+        case RequestKind::PlaceRobot: return "place_robot: only in a simulation (rd sim)";
+        default: break;
     }
     if (targets_.playback == nullptr) return "playback: a live source cannot be paused, stepped or sought";
     Playback& p = *targets_.playback;
@@ -77,6 +90,29 @@ std::string ViewLink::apply(const ViewRequest& r) {
         case RequestKind::Resume: p.resume(); break;
         case RequestKind::Step: p.step(); break;
         case RequestKind::Seek: p.seek(r.seek_s); break;
+        default: break;
+    }
+    return "";
+}
+
+std::string ViewLink::apply_to_simulator(const ViewRequest& r) {
+    sim::MatchControl& c = *targets_.simulator;
+    // The page's points are in the team frame it draws, the simulator's in the vision frame.
+    const auto latest = store_.latest();
+    const bool flipped = latest && latest->flipped;
+    const Eigen::Vector2d pos_m = flipped ? Eigen::Vector2d(-r.pos_m) : r.pos_m;
+    switch (r.kind) {
+        case RequestKind::Pause: c.pause(); break;
+        case RequestKind::Resume: c.resume(); break;
+        case RequestKind::Step: c.step(); break;
+        case RequestKind::Seek: return "seek_s: a simulation cannot seek";
+        case RequestKind::Speed: c.set_speed(r.speed); break;
+        case RequestKind::PlaceBall: return c.place({std::nullopt, 0, pos_m, std::nullopt});
+        case RequestKind::PlaceRobot: {
+            std::optional<double> theta = r.theta_rad;
+            if (theta && flipped) *theta += std::numbers::pi;
+            return c.place({r.color, r.robot_id, pos_m, theta});
+        }
         default: break;
     }
     return "";
@@ -104,6 +140,7 @@ void ViewLink::refresh_status() {
     }
     s->plays = targets_.plays;
     s->last_refused = last_refused_;
+    if (targets_.simulator != nullptr) s->speed = targets_.simulator->speed();
     status_ = std::move(s);
 }
 

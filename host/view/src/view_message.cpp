@@ -140,13 +140,14 @@ struct Fields<view::ViewStatus> {
     static constexpr bool kStruct = true;
     template <typename V, typename S>
     static void walk(V& v, S& s) {
-        auto& [source, our_color, max_robots, play_lock, plays, last_refused] = s;
+        auto& [source, our_color, max_robots, play_lock, plays, last_refused, speed] = s;
         visit(v, "source", source);
         visit(v, "our_color", our_color);
         visit(v, "max_robots", max_robots);
         visit(v, "play_lock", play_lock);
         visit(v, "plays", plays);
         visit(v, "last_refused", last_refused);
+        visit(v, "speed", speed);
     }
 };
 

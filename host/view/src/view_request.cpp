@@ -12,6 +12,39 @@ using Requests = Result<std::vector<ViewRequest>, RequestError>;
 
 Requests refuse(const std::string& why) { return fail(RequestError::Malformed, why); }
 
+// [x, y], finite metres.
+bool read_point(const Json& value, Eigen::Vector2d& out) {
+    if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number()) return false;
+    out = {value[0].get<double>(), value[1].get<double>()};
+    return out.allFinite();
+}
+
+std::optional<std::string> read_robot_place(const Json& value, ViewRequest& out) {
+    constexpr const char* kShape =
+        "place_robot: expected {\"team\": \"yellow\" | \"blue\", \"id\": 0..15, \"pos_m\": [x, y]} "
+        "and an optional \"theta_rad\"";
+    if (!value.is_object()) return kShape;
+    for (const auto& [name, field] : value.items()) {
+        bool ok = false;
+        if (name == "team") {
+            ok = field == "yellow" || field == "blue";
+            out.color = field == "blue" ? vision::TeamColor::Blue : vision::TeamColor::Yellow;
+        } else if (name == "id") {
+            ok = field.is_number_integer() && field.get<std::int64_t>() >= 0 && field.get<std::int64_t>() <= kMaxRobotId;
+            if (ok) out.robot_id = static_cast<std::uint8_t>(field.get<int>());
+        } else if (name == "pos_m") {
+            ok = read_point(field, out.pos_m);
+        } else if (name == "theta_rad") {
+            ok = field.is_number() && std::isfinite(field.get<double>());
+            if (ok) out.theta_rad = field.get<double>();
+        }
+        if (!ok) return std::string(kShape) + " ('" + name + "' is not that)";
+    }
+    if (!value.contains("team") || !value.contains("id") || !value.contains("pos_m")) return kShape;
+    out.kind = RequestKind::PlaceRobot;
+    return std::nullopt;
+}
+
 // One key's request; the reason when its value is wrong.
 std::optional<std::string> read_key(const std::string& key, const Json& value, ViewRequest& out) {
     if (key == "team_color") {
@@ -58,7 +91,27 @@ std::optional<std::string> read_key(const std::string& key, const Json& value, V
         }
         return "seek_s: expected a number of seconds, 0 or more";
     }
-    return "unknown setting '" + key + "'; expected team_color, max_robots, play_lock, playback or seek_s";
+    if (key == "speed") {
+        if (value.is_number()) {
+            const double x = value.get<double>();
+            if (x == 0.0 || (x >= kMinSpeed && x <= kMaxSpeed)) {
+                out.kind = RequestKind::Speed;
+                out.speed = x;
+                return std::nullopt;
+            }
+        }
+        return "speed: expected x real time from 0.1 to 100, or 0 (as fast as possible)";
+    }
+    if (key == "place_ball") {
+        if (read_point(value, out.pos_m)) {
+            out.kind = RequestKind::PlaceBall;
+            return std::nullopt;
+        }
+        return "place_ball: expected [x, y] in metres";
+    }
+    if (key == "place_robot") return read_robot_place(value, out);
+    return "unknown setting '" + key +
+           "'; expected team_color, max_robots, play_lock, playback, seek_s, speed, place_ball or place_robot";
 }
 
 }  // namespace

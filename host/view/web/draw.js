@@ -180,3 +180,12 @@ function drawFrame(ctx, cam, frame) {
   }
   if (s.ball) drawBall(ctx, cam, s.ball, false);
 }
+
+// Where a dragged ball or robot would go (an outline, until the host has moved it).
+function drawPlacing(ctx, cam, placing, at) {
+  const [x, y] = cam.toScreen(at[0], at[1]);
+  const rad = placing.ball ? Math.max(4, 0.0215 * cam.scale) : Math.max(4, ROBOT_RADIUS_M * cam.scale);
+  ctx.strokeStyle = placing.ball ? COLORS.ball : COLORS[placing.team]; ctx.lineWidth = 2; ctx.setLineDash([4, 3]);
+  ctx.beginPath(); ctx.arc(x, y, rad + 2, 0, 2 * Math.PI); ctx.stroke();
+  ctx.setLineDash([]);
+}

@@ -62,8 +62,14 @@ function showStatus(f) {
   }
   if (focused !== lock) lock.value = st.play_lock || "";
   if (st.last_refused) $("refused").textContent = st.last_refused;
-  const tl = f.timeline;
+  const tl = f.timeline, sim = isSimulation(f);
   $("playback").hidden = !tl;
+  // A simulation: its pace and placing by dragging; it cannot seek.
+  $("playback_title").textContent = sim ? "Simulator" : "Replay";
+  $("speed_setting").hidden = !sim;
+  $("place_hint").hidden = !sim;
+  $("timeline").hidden = sim;
+  if (sim && focused !== $("speed")) $("speed").value = String(st.speed);
   if (tl) {
     const bar = $("timeline");
     bar.max = String(tl.end_s || 1);
@@ -71,6 +77,8 @@ function showStatus(f) {
     $("time").textContent = `${tl.t_s.toFixed(2)} / ${tl.end_s.toFixed(2)} s${tl.paused ? " paused" : ""}${tl.at_end ? " (end)" : ""}`;
   }
 }
+
+function isSimulation(f) { return f.status.speed !== null && f.status.speed !== undefined; }
 
 function showRobot(f) {
   const sel = $("robot_id"), ids = f.snapshot.ours.map((r) => r.id);
@@ -80,7 +88,7 @@ function showRobot(f) {
     const keep = sel.value;
     sel.length = 0;
     for (const id of ids) sel.add(new Option(String(id), String(id)));
-    if (ids.includes(Number(keep))) sel.value = keep;
+    if (keep !== "" && ids.includes(Number(keep))) sel.value = keep;  // else the first robot
   }
   const id = sel.value === "" ? null : Number(sel.value);
   if (id !== state.selected) { state.selected = id; plots.velocity.clear(); plots.capacitor.clear(); }
@@ -119,6 +127,7 @@ function animate(now) {
   if (state.frame && state.frame.snapshot) {
     const t0 = performance.now();
     drawFrame(ctx, camera, state.frame);
+    if (drag && drag.placing && drag.moved) drawPlacing(ctx, camera, drag.placing, drag.at);
     for (const p of Object.values(plots)) p.draw();
     state.drawMs = 0.9 * state.drawMs + 0.1 * (performance.now() - t0);
     state.draws += 1;
@@ -142,20 +151,61 @@ $("pause").onclick = () => send({ playback: "pause" });
 $("resume").onclick = () => send({ playback: "resume" });
 $("step").onclick = () => send({ playback: "step" });
 $("timeline").onchange = (e) => send({ seek_s: Number(e.target.value) });
+$("speed").onchange = (e) => send({ speed: Number(e.target.value) });
 $("flip").onchange = (e) => { camera.flip = e.target.checked; };
 $("reset_view").onclick = () => camera.reset();
 
-// Zoom (wheel, round the pointer) and pan (drag).
+// Zoom (wheel, round the pointer); pan (drag the field) or, in a simulation, put the ball or
+// a robot somewhere (drag it: the host moves it when the button is let go).
+const canvasPoint = (e) => {
+  const r = canvas.getBoundingClientRect();
+  return [(e.clientX - r.left) * canvas.width / r.width, (e.clientY - r.top) * canvas.height / r.height];
+};
 canvas.addEventListener("wheel", (e) => {
   e.preventDefault();
-  const r = canvas.getBoundingClientRect();
-  camera.zoomAt((e.clientX - r.left) * canvas.width / r.width, (e.clientY - r.top) * canvas.height / r.height, Math.exp(-e.deltaY * 0.001));
+  const [px, py] = canvasPoint(e);
+  camera.zoomAt(px, py, Math.exp(-e.deltaY * 0.001));
 }, { passive: false });
-let drag = null;
-canvas.addEventListener("mousedown", (e) => { drag = [e.clientX, e.clientY]; canvas.style.cursor = "grabbing"; });
-window.addEventListener("mouseup", () => { drag = null; canvas.style.cursor = "grab"; });
+
+// The ball, else a robot, under a canvas point (a few pixels' slack), or null.
+function objectAt(px, py) {
+  const s = state.frame && state.frame.snapshot;
+  if (!s) return null;
+  const [x, y] = camera.toWorld(px, py), slack = 6 / camera.scale;
+  const near = (p, r) => Math.hypot(p[0] - x, p[1] - y) <= r + slack;
+  if (s.ball && near(s.ball.pos_m, 0.0215)) return { ball: true };
+  const theirs = s.our_color === "yellow" ? "blue" : "yellow";
+  for (const [robots, team] of [[s.ours, s.our_color], [s.theirs, theirs]]) {
+    const r = robots.find((q) => near(q.pos_m, ROBOT_RADIUS_M));
+    if (r) return { team, id: r.id, theta_rad: r.theta_rad };
+  }
+  return null;
+}
+
+function place(placing, at) {
+  const pos_m = [Number(at[0].toFixed(4)), Number(at[1].toFixed(4))];
+  return send(placing.ball ? { place_ball: pos_m } : { place_robot: { team: placing.team, id: placing.id, pos_m } });
+}
+
+let drag = null;  // {last: client point, placing: the object dragged or null, at: where it would go, moved}
+canvas.addEventListener("mousedown", (e) => {
+  const [px, py] = canvasPoint(e);
+  const placing = state.frame && isSimulation(state.frame) ? objectAt(px, py) : null;
+  drag = { last: [e.clientX, e.clientY], placing, at: camera.toWorld(px, py), moved: false };
+  canvas.style.cursor = placing ? "move" : "grabbing";
+});
+window.addEventListener("mouseup", () => {
+  if (drag && drag.placing && drag.moved) place(drag.placing, drag.at);
+  drag = null;
+  canvas.style.cursor = "grab";
+});
 window.addEventListener("mousemove", (e) => {
   if (!drag) return;
-  camera.panX += e.clientX - drag[0]; camera.panY += e.clientY - drag[1];
-  drag = [e.clientX, e.clientY];
+  drag.moved = true;
+  if (drag.placing) {
+    drag.at = camera.toWorld(...canvasPoint(e));
+  } else {
+    camera.panX += e.clientX - drag.last[0]; camera.panY += e.clientY - drag.last[1];
+  }
+  drag.last = [e.clientX, e.clientY];
 });

@@ -1,10 +1,11 @@
-# The built-in simulator: its physics, vision, game controller (CppUTest), and rd sim end
-# to end (short seeded matches: legal play, an interception and a shot, a cut radio link,
-# the same JSON twice, the recording replayed).
-add_executable(sim_tests physics_test.cpp vision_emitter_test.cpp game_controller_test.cpp match_stats_test.cpp)
+# The built-in simulator: its physics, vision, game controller, a match held, stepped and
+# placed by hand (CppUTest), and rd sim end to end (short seeded matches: legal play, an
+# interception and a shot, a cut radio link, the same JSON twice, the recording replayed).
+add_executable(sim_tests physics_test.cpp vision_emitter_test.cpp game_controller_test.cpp match_stats_test.cpp
+                         match_control_test.cpp)
 target_link_libraries(sim_tests PRIVATE rd_sim rd_perception_test_main rd_cpputest)
 rd_target_defaults(sim_tests)
-rd_add_cpputest(sim_tests GROUPS Physics VisionEmitter GameController MatchStats)
+rd_add_cpputest(sim_tests GROUPS Physics VisionEmitter GameController MatchStats MatchControl MatchSteering)
 
 rd_add_test(rd-sim-e2e
     COMMAND ${CMAKE_COMMAND} -DRD=$<TARGET_FILE:rd> -DWORK=${CMAKE_CURRENT_BINARY_DIR}

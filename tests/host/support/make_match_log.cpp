@@ -6,14 +6,17 @@
 // still (vision frame, metres, heading 0; repeatable); --alone leaves out the match
 // scene (only the placed robots and a ball lying at the centre). --telemetry V: each placed
 // yellow robot reports (radio team id 1, at the referee rate) its capacitor at V volts,
-// the ball sensed, the kicker ready.
+// the ball sensed, the kicker ready. --line and --arc give the geometry field markings
+// (vision frame, metres and radians; repeatable): the view then draws those, not the sizes.
 //   make_match_log FILE SECONDS [--rate HZ] [--referee-rate HZ] [--no-index]
 //                  [--place yellow|blue,ID,X,Y]... [--alone] [--telemetry V]
+//                  [--line X1,Y1,X2,Y2]... [--arc X,Y,R,A1,A2]...
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -39,6 +42,7 @@ struct Args {
     bool alone = false;
     std::optional<double> telemetry_V;
     std::vector<testkit::TrueRobot> placed;
+    vision::FieldMarkings markings;
 };
 
 bool parse_place(const char* text, testkit::TrueRobot& r) {
@@ -52,6 +56,29 @@ bool parse_place(const char* text, testkit::TrueRobot& r) {
     r.id = static_cast<std::uint8_t>(id);
     r.pos_m = Eigen::Vector2d(x, y);
     return std::abs(x) <= 7.0 && std::abs(y) <= 5.5;
+}
+
+bool parse_line(const char* text, vision::FieldMarkings& m) {
+    vision::FieldLine l;
+    double x1 = 0.0, y1 = 0.0, x2 = 0.0, y2 = 0.0;
+    if (std::sscanf(text, "%lf,%lf,%lf,%lf", &x1, &y1, &x2, &y2) != 4) return false;
+    l.name = "TestLine" + std::to_string(m.lines.size());
+    l.p1_m = Eigen::Vector2d(x1, y1);
+    l.p2_m = Eigen::Vector2d(x2, y2);
+    l.thickness_m = 0.01;
+    m.lines.push_back(l);
+    return l.p1_m.allFinite() && l.p2_m.allFinite();
+}
+
+bool parse_arc(const char* text, vision::FieldMarkings& m) {
+    vision::FieldArc a;
+    double x = 0.0, y = 0.0;
+    if (std::sscanf(text, "%lf,%lf,%lf,%lf,%lf", &x, &y, &a.radius_m, &a.a1_rad, &a.a2_rad) != 5) return false;
+    a.name = "TestArc" + std::to_string(m.arcs.size());
+    a.center_m = Eigen::Vector2d(x, y);
+    a.thickness_m = 0.01;
+    m.arcs.push_back(a);
+    return a.center_m.allFinite() && a.radius_m > 0.0 && a.radius_m < 10.0;
 }
 
 bool parse(int argc, char** argv, Args& a) {
@@ -69,6 +96,10 @@ bool parse(int argc, char** argv, Args& a) {
             testkit::TrueRobot r;
             if (!parse_place(argv[++i], r)) return false;
             a.placed.push_back(r);
+        } else if (std::strcmp(argv[i], "--line") == 0 && i + 1 < argc) {
+            if (!parse_line(argv[++i], a.markings)) return false;
+        } else if (std::strcmp(argv[i], "--arc") == 0 && i + 1 < argc) {
+            if (!parse_arc(argv[++i], a.markings)) return false;
         } else if (std::strcmp(argv[i], "--alone") == 0) {
             a.alone = true;
         } else if (std::strcmp(argv[i], "--telemetry") == 0 && i + 1 < argc) {
@@ -128,6 +159,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "usage: make_match_log FILE SECONDS [--rate HZ] [--referee-rate HZ] [--no-index]\n"
                      "                      [--place yellow|blue,ID,X,Y]... [--alone] [--telemetry V]\n"
+                     "                      [--line X1,Y1,X2,Y2]... [--arc X,Y,R,A1,A2]...\n"
                      "  SECONDS in (0, 36000), camera rate in [1, 500] Hz, referee rate in (0, 100] Hz\n");
         return 2;
     }
@@ -140,6 +172,8 @@ int main(int argc, char** argv) {
     vision::VisionPacket geometry;
     geometry.geometry = vision::FieldGeometry{};
     geometry.geometry->from_vision = true;
+    if (!args.markings.lines.empty() || !args.markings.arcs.empty())
+        geometry.geometry->markings = std::make_shared<const vision::FieldMarkings>(args.markings);
     geometry.source = vision::VisionSource::SslVision;
     const auto geometry_bytes = vision::encode_vision(geometry);
     testkit::SensorConfig sensor;

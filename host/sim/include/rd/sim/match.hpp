@@ -7,14 +7,17 @@
 //   team's radio moves its bytes (commands out, telemetry in).
 // The hosts therefore see every packet at its simulated arrival time, whatever the
 // machine's load: the same seed gives the same match. --speed N paces it to N times
-// real time (0: as fast as it goes).
+// real time (0: as fast as it goes). A MatchControl (match_control.hpp) may hold it, step
+// it a vision frame at a time, change its pace and put the ball or a robot somewhere.
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "rd/sim/match_control.hpp"
 #include "rd/sim/match_stats.hpp"
 #include "rd/sim/team_host.hpp"
 #include "rd/sim/udp_sender.hpp"
@@ -95,7 +98,9 @@ class Match {
     [[nodiscard]] static Result<std::unique_ptr<Match>, MatchError> create(const MatchConfig& config,
                                                                            std::array<TeamSetup, 2> setups,
                                                                            TeamColor latency_team);
-    [[nodiscard]] Result<MatchResult, MatchError> run(const std::function<void(const Progress&)>& progress = {});
+    // To its end, or until `control` stops it (null: nobody steers; its speed is the config's).
+    [[nodiscard]] Result<MatchResult, MatchError> run(const std::function<void(const Progress&)>& progress = {},
+                                                      MatchControl* control = nullptr);
 
     [[nodiscard]] SimWorld& world() { return *world_; }
     [[nodiscard]] perception::Pipeline& pipeline(TeamColor team) {
@@ -104,7 +109,21 @@ class Match {
 
    private:
     explicit Match(const MatchConfig& config);
+    // Simulated time against the wall clock from an anchor, anchored again when the speed
+    // changes or the match was held (its time stood still while the wall's went on).
+    struct Pace {
+        std::chrono::steady_clock::time_point wall;
+        std::int64_t sim_ns = 0;
+        double speed = 0.0;
+    };
+
     void place_start();
+    // Before each millisecond: the placements asked for, then held while the control says.
+    void steer(MatchControl& control, Pace& pace);
+    void place(const Placement& p);
+    // Vision frames captured and not yet delivered (each camera's packets arrive together).
+    [[nodiscard]] std::size_t captures_in_flight() const;
+    void keep_pace(Pace& pace, double speed, std::int64_t now_ns) const;
     [[nodiscard]] Result<Ok, MatchError> deliver(std::int64_t now_ns);
     void watch_latency(std::int64_t now_ns);
     [[nodiscard]] const std::vector<TruthRobot>& truth();
@@ -136,6 +155,7 @@ class Match {
     std::vector<LatencySample> latency_;
     double host_wall_s_ = 0.0;
     std::uint64_t frames_ = 0;
+    MatchControl* control_ = nullptr;  // run()'s, told of each vision frame delivered
 };
 
 }  // namespace rd::sim

@@ -28,6 +28,7 @@ struct ViewStatus {
     std::optional<std::string> play_lock;
     std::vector<std::string> plays;  // the names a page may lock
     std::string last_refused;        // why the last setting from a page was refused; "" when none was
+    std::optional<double> speed;     // a simulation's pace (x real time; 0: as fast as possible); null: no simulation
 };
 
 struct ViewFrame {

@@ -2,8 +2,8 @@
 // Between one host loop and one view server: every snapshot the loop makes goes to the
 // view with the newest decision and the settings in force, and the settings pages send
 // are applied to what they set (the pipeline's team colour, the engine's robot count and
-// play lock, a replay's or simulation's playback). `rd perceive`, `rd replay` and
-// `rd sim` each make one:
+// play lock, a replay's playback, a simulation's pause, step, speed and placements).
+// `rd perceive`, `rd replay` and `rd sim` each make one:
 //
 //   ViewLink link(server, "replay", targets, store);
 //   HostLoop loop({pipeline, clock, controller, sink, nullptr, &store}, config, link.hooks());
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rd/loop/host_loop.hpp"
+#include "rd/sim/match_control.hpp"
 #include "rd/soccer/engine.hpp"
 #include "rd/view/playback.hpp"
 #include "rd/view/view_server.hpp"
@@ -24,8 +25,9 @@ namespace rd::view {
 struct ViewTargets {
     perception::Pipeline* pipeline = nullptr;  // team colour; null: refused
     soccer::Engine* engine = nullptr;          // robots we play with, play lock; null: refused (no --soccer)
-    Playback* playback = nullptr;              // pause, step, seek; null: refused (a live source)
+    Playback* playback = nullptr;              // a replay's pause, step, seek; null: refused (a live source)
     std::vector<std::string> plays;            // the play book's names, for the page's list
+    sim::MatchControl* simulator = nullptr;    // a simulation's pause, step, speed, placing; null: refused
 };
 
 class ViewLink {
@@ -37,7 +39,8 @@ class ViewLink {
     [[nodiscard]] loop::LoopHooks hooks(loop::LoopHooks inner = {});
     // Applies the settings pages sent since the last call; between packets only.
     void apply_requests();
-    // A replay's timeline: receive time of its first record and its length.
+    // A replay's (or simulation's) timeline: receive time of its first record (its time 0)
+    // and its length.
     void set_timeline(std::int64_t first_ns, double end_s);
     void set_at_end(bool at_end);
     // The newest frame again (after a setting changed while nothing moves).
@@ -46,6 +49,7 @@ class ViewLink {
    private:
     void refresh_status();
     [[nodiscard]] std::string apply(const ViewRequest& r);  // "" or why refused
+    [[nodiscard]] std::string apply_to_simulator(const ViewRequest& r);
     [[nodiscard]] std::optional<Timeline> timeline(const world::Snapshot* s) const;
 
     ViewServer& server_;
