@@ -12,6 +12,7 @@ namespace {
 constexpr std::int64_t kMsNs = 1'000'000;
 constexpr double kStoppedSpeed_mps = 0.05;
 constexpr std::size_t kMaxLatencySamples = 200'000;
+constexpr auto kMaxLag = std::chrono::milliseconds(100);  // behind the pace by more: not made up
 
 std::size_t at(TeamColor t) { return static_cast<std::size_t>(t); }
 std::int64_t epoch_ns() { return static_cast<std::int64_t>(kEpoch_s) * 1'000'000'000; }
@@ -138,11 +139,18 @@ void Match::place(const Placement& p) {
 }
 
 void Match::keep_pace(Pace& pace, double speed, std::int64_t now_ns) const {
-    if (speed != pace.speed) pace = {std::chrono::steady_clock::now(), now_ns, speed};
+    using Clock = std::chrono::steady_clock;
+    if (speed != pace.speed) pace = {Clock::now(), now_ns, speed};
     if (speed <= 0.0 || now_ns % (10 * kMsNs) != 0) return;
     const double ahead_s = static_cast<double>(now_ns - pace.sim_ns) * 1e-9 / speed;
-    std::this_thread::sleep_until(pace.wall + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                  std::chrono::duration<double>(ahead_s)));
+    const auto due = pace.wall + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(ahead_s));
+    // Fallen behind (a slow machine, a busy moment): the pace goes on from here rather than
+    // racing to make the time up, which a person watching would see as a sudden fast-forward.
+    if (const auto now = Clock::now(); now > due + kMaxLag) {
+        pace = {now, now_ns, speed};
+        return;
+    }
+    std::this_thread::sleep_until(due);
 }
 
 const std::vector<TruthRobot>& Match::truth() {
