@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "rd/sim/control_ports.hpp"
 #include "rd/sim/match_control.hpp"
 #include "rd/sim/match_stats.hpp"
 #include "rd/sim/team_host.hpp"
@@ -53,6 +54,10 @@ struct MatchConfig {
     std::vector<std::string> publish_referee;  // e.g. 224.5.23.1:11003
     std::vector<LinkCut> cuts;
     double progress_every_s = 10.0;
+    // By TeamColor: the team's robots take other teams' software's commands (control
+    // ports) and no host of ours plays it. The latency team must not be external.
+    std::array<bool, 2> external{};
+    std::optional<ControlPortsConfig> control_ports;  // listen for other teams' software
 };
 
 struct LatencySample {
@@ -76,6 +81,8 @@ struct MatchResult {
     LatencySummary latency;  // of the team `latency_team`
     std::array<std::uint64_t, 2> command_digest{};
     std::array<std::uint64_t, 2> snapshots{};
+    ControlStats control;  // the control ports' datagrams (when they listened)
+    RemoteStats remote;
 };
 
 struct Progress {
@@ -94,7 +101,7 @@ enum class MatchError : std::uint8_t { Setup, Run };
 
 class Match {
    public:
-    // setups by TeamColor (yellow, blue).
+    // setups by TeamColor (yellow, blue); an external team's setup is not used.
     [[nodiscard]] static Result<std::unique_ptr<Match>, MatchError> create(const MatchConfig& config,
                                                                            std::array<TeamSetup, 2> setups,
                                                                            TeamColor latency_team);
@@ -103,6 +110,8 @@ class Match {
                                                       MatchControl* control = nullptr);
 
     [[nodiscard]] SimWorld& world() { return *world_; }
+    // Null unless config.control_ports.
+    [[nodiscard]] ControlPorts* control_ports() { return ports_.get(); }
     [[nodiscard]] perception::Pipeline& pipeline(TeamColor team) {
         return teams_[static_cast<std::size_t>(team)]->pipeline();
     }
@@ -127,6 +136,7 @@ class Match {
     [[nodiscard]] Result<Ok, MatchError> deliver(std::int64_t now_ns);
     void watch_latency(std::int64_t now_ns);
     [[nodiscard]] const std::vector<TruthRobot>& truth();
+    void serve_remote();
 
     struct Sent {
         std::uint16_t sequence = 0;
@@ -156,6 +166,9 @@ class Match {
     double host_wall_s_ = 0.0;
     std::uint64_t frames_ = 0;
     MatchControl* control_ = nullptr;  // run()'s, told of each vision frame delivered
+    std::unique_ptr<RemoteDriver> remote_;
+    std::unique_ptr<ControlPorts> ports_;
+    std::vector<std::uint8_t> drain_;  // an external team's host modem's telemetry, read to nobody
 };
 
 }  // namespace rd::sim

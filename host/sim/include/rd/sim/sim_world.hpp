@@ -61,6 +61,10 @@ class SimWorld {
     void place_robot(TeamColor team, std::size_t id, const Eigen::Vector2d& pos_m, double theta_rad) {
         physics_.place_robot(body(team, id), pos_m, theta_rad);
     }
+    // World frame.
+    void set_robot_velocity(TeamColor team, std::size_t id, const Eigen::Vector2d& vel_mps, double omega_radps) {
+        physics_.set_robot_velocity(body(team, id), vel_mps, omega_radps);
+    }
     // Cuts robot `id`'s radio link (its modem out of range) or restores it.
     void set_link_cut(TeamColor team, std::size_t id, bool cut);
     [[nodiscard]] Physics& physics() { return physics_; }
@@ -86,6 +90,7 @@ class SimWorld {
     std::array<std::vector<simboard::SimRobot*>, 2> robots_;
     std::array<std::vector<simboard::BodyVelocity>, 2> bodies_;
     std::vector<std::uint8_t> holding_;
+    std::vector<Eigen::Vector2d> heading_;  // (cos, sin) of each body's heading, from sense() for act()
     std::vector<KickRecord> kicks_;
     std::int64_t now_ns_ = 0;
 };
