@@ -43,12 +43,12 @@ nlohmann::ordered_json team_json(const sim::TeamStats& s) {
     j["stop_speed_violations"] = s.legality.stop_speed;
     j["defense_area_violations"] = s.legality.defense_area;
     j["foul_types"] = s.foul_types;
-    j["placements"] = {{"tried", s.placements.tried},
-                       {"succeeded", s.placements.succeeded},
-                       {"failed", s.placements.failed},
-                       {"mean_time_s", s.placements.succeeded == 0
-                                           ? 0.0
-                                           : std::round(s.placements.time_s / s.placements.succeeded * 1e3) / 1e3}};
+    j["placements"] = {
+        {"tried", s.placements.tried},
+        {"succeeded", s.placements.succeeded},
+        {"failed", s.placements.failed},
+        {"mean_time_s",
+         s.placements.succeeded == 0 ? 0.0 : std::round(s.placements.time_s / s.placements.succeeded * 1e3) / 1e3}};
     return j;
 }
 
@@ -250,9 +250,10 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
     }
     if (server) {
         // Our colour, robot count and play lock from the page, and the simulator's controls.
-        link.emplace(*server, "sim",
-                     view::ViewTargets{&match.value()->pipeline(ours), handles.engine, nullptr, handles.plays, &*control},
-                     store);
+        link.emplace(
+            *server, "sim",
+            view::ViewTargets{&match.value()->pipeline(ours), handles.engine, nullptr, handles.plays, &*control},
+            store);
         link->set_timeline(static_cast<std::int64_t>(sim::kEpoch_s) * 1'000'000'000, o.duration_s);
         link_hooks = link->hooks();
         std::signal(SIGINT, on_sigint);

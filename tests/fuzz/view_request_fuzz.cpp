@@ -29,7 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             !(r.speed == 0.0 || (r.speed >= rd::view::kMinSpeed && r.speed <= rd::view::kMaxSpeed))) {
             std::abort();
         }
-        if ((r.kind == RequestKind::PlaceBall || r.kind == RequestKind::PlaceRobot) && !r.pos_m.allFinite()) std::abort();
+        if ((r.kind == RequestKind::PlaceBall || r.kind == RequestKind::PlaceRobot) && !r.pos_m.allFinite())
+            std::abort();
         if (r.kind == RequestKind::PlaceRobot &&
             (r.robot_id > rd::view::kMaxRobotId || (r.theta_rad && !std::isfinite(*r.theta_rad)))) {
             std::abort();

@@ -108,7 +108,8 @@ TEST(ViewLink, OnlyASimulationHasAPaceOrPlacesThings) {
     } cases[] = {
         {R"({"speed": 2})", "speed: only a simulation (rd sim) has a pace to set"},
         {R"({"place_ball": [0, 0]})", "place_ball: only in a simulation (rd sim)"},
-        {R"({"place_robot": {"team": "blue", "id": 1, "pos_m": [0, 0]}})", "place_robot: only in a simulation (rd sim)"},
+        {R"({"place_robot": {"team": "blue", "id": 1, "pos_m": [0, 0]}})",
+         "place_robot: only in a simulation (rd sim)"},
     };
     for (const auto& c : cases) {
         page.send(c.json);

@@ -31,7 +31,7 @@ class RouteWorld {
    private:
     struct Disc {
         Eigen::Vector2d pos, vel;
-        double radius;  // inflated by the robot radius and the clearance
+        double radius;     // inflated by the robot radius and the clearance
         double hit_depth;  // deeper than this is a hit (it may start inside)
     };
     [[nodiscard]] Eigen::Vector2d disc_at(const Disc& d, double t) const;

@@ -35,8 +35,8 @@ std::string MatchControl::place(const Placement& p) {
     const double half_x = 0.5 * field_.length_m + field_.boundary_width_m - margin;
     const double half_y = 0.5 * field_.width_m + field_.boundary_width_m - margin;
     if (!p.pos_m.allFinite() || std::abs(p.pos_m.x()) > half_x || std::abs(p.pos_m.y()) > half_y)
-        return fmt::format("{}: ({:.2f}, {:.2f}) m is beyond the field's walls", p.robot_team ? "place_robot" : "place_ball",
-                           p.pos_m.x(), p.pos_m.y());
+        return fmt::format("{}: ({:.2f}, {:.2f}) m is beyond the field's walls",
+                           p.robot_team ? "place_robot" : "place_ball", p.pos_m.x(), p.pos_m.y());
     if (p.theta_rad && !std::isfinite(*p.theta_rad)) return "place_robot: theta_rad must be finite";
     placements_.push_back(p);
     return "";

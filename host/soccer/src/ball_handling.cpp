@@ -11,7 +11,7 @@ namespace rd::soccer {
 namespace {
 
 constexpr double kContact_m = kRobotRadius_m + kBallRadius_m + 0.005;  // centre to ball centre, touching
-constexpr double kStaging_m = 0.28;          // stand here behind the ball before the last approach
+constexpr double kStaging_m = 0.28;         // stand here behind the ball before the last approach
 constexpr double kAlignedLateral_m = 0.05;  // off the kick line by less: aligned (the push steers back onto it)
 constexpr double kAlignedHeading_rad = 0.2;
 constexpr double kArmTimeout_s = 0.5;
@@ -118,8 +118,8 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
         in.speed_limit_mps = c.config.approach_speed_mps;
         // Forward at the approach speed, steering back onto the kick line.
         const Eigen::Vector2d off_line = rel + dir * behind;
-        in.velocity_mps = capped(dir * c.config.approach_speed_mps - off_line * kLineUpGain_per_s,
-                                 c.config.approach_speed_mps);
+        in.velocity_mps =
+            capped(dir * c.config.approach_speed_mps - off_line * kLineUpGain_per_s, c.config.approach_speed_mps);
         in.kick = kick;
     } else if (behind > 0.0 && lateral < 0.5 * behind + 0.02) {
         // In the cone behind the ball: line up on the kick spot.

@@ -20,7 +20,7 @@ constexpr double kPlacerPullSpeed_mps = 0.5;  // backwards, the ball held by the
 constexpr double kPlacerStill_mps = 0.3;      // let go of the ball below this speed
 constexpr double kPushRoom_m = 0.3;           // behind the ball, to line up and push it
 constexpr double kPushRoomOutside_m = 0.1;    // ... may lie this far past the field lines
-constexpr double kPlacedSpeed_mps = 0.05;  // the ball lies still
+constexpr double kPlacedSpeed_mps = 0.05;     // the ball lies still
 constexpr double kKeepHeadingWithin_m = 0.2;
 constexpr double kPassArrive_mps = 2.0;
 constexpr double kAutoMinOpening_rad = 5.0 * M_PI / 180.0;
@@ -112,8 +112,8 @@ Intent placer(const SkillContext& c, const world::Robot& me) {
     }
     // A ball by the wall (out over a line) has no room behind it to push it from: take it
     // from the field side and pull it back on the dribbler, driving backwards.
-    const Eigen::Vector2d to_target = off_target > 1e-6 ? Eigen::Vector2d((*target - s.ball_m) / off_target)
-                                                        : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d to_target =
+        off_target > 1e-6 ? Eigen::Vector2d((*target - s.ball_m) / off_target) : Eigen::Vector2d(1.0, 0.0);
     const bool pull = !s.field.in_field(s.ball_m - to_target * kPushRoom_m, -kPushRoomOutside_m);
     const double sense = pull ? -1.0 : 1.0;  // the robot faces the target (push) or away from it (pull)
     if (ball_at_front(me, s.ball_m) && off_target < kPlacedWithin_m && me.vel_mps.norm() < kPlacerStill_mps) {

@@ -30,7 +30,8 @@ std::optional<std::string> read_robot_place(const Json& value, ViewRequest& out)
             ok = field == "yellow" || field == "blue";
             out.color = field == "blue" ? vision::TeamColor::Blue : vision::TeamColor::Yellow;
         } else if (name == "id") {
-            ok = field.is_number_integer() && field.get<std::int64_t>() >= 0 && field.get<std::int64_t>() <= kMaxRobotId;
+            ok =
+                field.is_number_integer() && field.get<std::int64_t>() >= 0 && field.get<std::int64_t>() <= kMaxRobotId;
             if (ok) out.robot_id = static_cast<std::uint8_t>(field.get<int>());
         } else if (name == "pos_m") {
             ok = read_point(field, out.pos_m);

@@ -95,7 +95,6 @@ class Physics {
     void apply_ball_floor(double h_s);
     [[nodiscard]] PlanarState read_robot(std::size_t i) const;
 
-
     FieldConfig field_;
     RobotBody body_;
     BallParams ball_params_;

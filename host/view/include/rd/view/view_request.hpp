@@ -55,7 +55,7 @@ enum class RequestError : std::uint8_t { Malformed };
 inline constexpr int kMaxRobotsSetting = 8;  // what a command frame holds
 inline constexpr double kMinSpeed = 0.1;     // slower: a frame a second and more, a pause by another name
 inline constexpr double kMaxSpeed = 100.0;
-inline constexpr int kMaxRobotId = 15;       // what vision and the radio number
+inline constexpr int kMaxRobotId = 15;  // what vision and the radio number
 
 [[nodiscard]] Result<std::vector<ViewRequest>, RequestError> parse_requests(std::string_view json);
 
