@@ -4,23 +4,14 @@
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
 
+#include "proto_warm_up.hpp"
+
 // Last: CppUTest redefines new for leak detection.
 #include <CppUTest/CommandLineTestRunner.h>
 
-namespace {
-
-template <typename Message>
-void warm_up() {
-    Message m;
-    (void)m.ParsePartialFromString(m.SerializePartialAsString());
-    (void)m.DebugString();
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-    warm_up<rd::proto::grSim_Packet>();
-    warm_up<rd::proto::RobotControl>();
-    warm_up<rd::proto::RobotControlResponse>();
+    rd::test::proto_warm_up<rd::proto::grSim_Packet>();
+    rd::test::proto_warm_up<rd::proto::RobotControl>();
+    rd::test::proto_warm_up<rd::proto::RobotControlResponse>();
     return CommandLineTestRunner::RunAllTests(argc, argv);
 }

@@ -10,30 +10,21 @@
 #include "ssl_vision_wrapper.pb.h"
 #include "ssl_vision_wrapper_legacy.pb.h"
 
+#include "proto_warm_up.hpp"
+
 // Last: CppUTest redefines new for leak detection.
 #include <CppUTest/CommandLineTestRunner.h>
 
-namespace {
-
-template <typename Message>
-void warm_up() {
-    Message m;
-    (void)m.ParsePartialFromString(m.SerializePartialAsString());
-    (void)m.DebugString();
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-    warm_up<rd::proto::SSL_WrapperPacket>();
-    warm_up<rd::proto::legacy::SSL_WrapperPacket>();
-    warm_up<rd::proto::Referee>();
+    rd::test::proto_warm_up<rd::proto::SSL_WrapperPacket>();
+    rd::test::proto_warm_up<rd::proto::legacy::SSL_WrapperPacket>();
+    rd::test::proto_warm_up<rd::proto::Referee>();
     // The simulator's control ports (grSim, the SSL simulation protocol).
-    warm_up<rd::proto::grSim_Packet>();
-    warm_up<rd::proto::RobotControl>();
-    warm_up<rd::proto::RobotControlResponse>();
-    warm_up<rd::proto::SimulatorCommand>();
-    warm_up<rd::proto::SimulatorResponse>();
+    rd::test::proto_warm_up<rd::proto::grSim_Packet>();
+    rd::test::proto_warm_up<rd::proto::RobotControl>();
+    rd::test::proto_warm_up<rd::proto::RobotControlResponse>();
+    rd::test::proto_warm_up<rd::proto::SimulatorCommand>();
+    rd::test::proto_warm_up<rd::proto::SimulatorResponse>();
     // The game-event decoder reads every event message through reflection, whose
     // tables are lazy too: touch each one (and the Vector2 inside) once.
     const auto* oneof = rd::proto::GameEvent::descriptor()->FindOneofByName("event");
