@@ -17,10 +17,12 @@ constexpr double kPlacedWithin_m = 0.08;     // the rules accept 0.15 m
 constexpr double kPlacerRetreat_m = 0.3;
 constexpr double kPlacerSpeed_mps = 0.8;
 constexpr double kPlacerPullSpeed_mps = 0.5;  // backwards, the ball held by the dribbler alone
-constexpr double kPlacerStill_mps = 0.3;      // let go of the ball below this speed
-constexpr double kPushRoom_m = 0.3;           // behind the ball, to line up and push it
-constexpr double kPushRoomOutside_m = 0.1;    // ... may lie this far past the field lines
-constexpr double kPlacedSpeed_mps = 0.05;     // the ball lies still
+constexpr double kPlacerCatchWithin_m = 0.4;  // this near the ball, the placer slows to take it
+constexpr double kPlacerCatchSpeed_mps = 0.3;
+constexpr double kPlacerStill_mps = 0.3;    // let go of the ball below this speed
+constexpr double kPushRoom_m = 0.3;         // behind the ball, to line up and push it
+constexpr double kPushRoomOutside_m = 0.1;  // ... may lie this far past the field lines
+constexpr double kPlacedSpeed_mps = 0.05;   // the ball lies still
 constexpr double kKeepHeadingWithin_m = 0.2;
 constexpr double kPassArrive_mps = 2.0;
 constexpr double kAutoMinOpening_rad = 5.0 * M_PI / 180.0;
@@ -140,6 +142,11 @@ Intent placer(const SkillContext& c, const world::Robot& me) {
     in = play_ball(c, me, pull ? Eigen::Vector2d(s.ball_m - to_target) : *target, codec::KickRequest{});
     in.kick = codec::KickRequest{};
     in.dribbler_radps = static_cast<float>(c.config.dribbler_radps);
+    // To take the ball on the dribbler, not to kick it: the route slows down onto it, where
+    // a kicker's straight run at the approach speed knocks it away.
+    in.velocity_mps.reset();
+    if ((me.pos_m - s.ball_m).norm() < kPlacerCatchWithin_m)
+        in.speed_limit_mps = std::min(in.speed_limit_mps, kPlacerCatchSpeed_mps);
     return in;
 }
 
