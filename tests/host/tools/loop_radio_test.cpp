@@ -192,7 +192,13 @@ TEST(LoopRadio, TransportDownRefusesBatchesAndOnlyTelemetryComesIn) {
     CHECK(packet.kind == loop::PacketKind::Telemetry);
     CHECK_EQUAL(42'000'000'000, packet.receive_ns);  // the loop's clock, not the radio's
     CHECK(packet.bytes == telemetry_frame(kRobot, 123.0f));
-    CHECK(link.send(batch_for(2)).ok());
+    // The radio thread marks the link up after the poll that brought the telemetry in.
+    bool sent = false;
+    for (int i = 0; i < 1000 && !sent; ++i) {
+        sent = link.send(batch_for(2)).ok();
+        if (!sent) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    CHECK(sent);
     CHECK_EQUAL(2u, link.stats().other_frames);  // damaged, and not telemetry
     CHECK_EQUAL(1u, link.stats().telemetry);
     CHECK(link.telemetry().next(packet, 0).value() == loop::SourceStatus::Idle);
