@@ -59,7 +59,7 @@ struct GameConfig {
     double placement_tolerance_m = 0.15;
     double placement_clearance_m = 0.05;               // the placing team's robots from the placed ball
     double placement_corridor_m = 0.5;                 // the other team from the ball's path
-    double placement_settle_s = 1.0;                   // STOP between a placement's success and the free kick
+    double placement_settle_s = 1.0;                   // STOP before a placement, and after its success
     std::array<bool, 2> can_place_ball{false, false};  // per team (yellow, blue)
     std::uint8_t keeper_id = 0;
     TeamColor first_kickoff = TeamColor::Blue;
