@@ -477,8 +477,9 @@ def drag(driver, frm, to):
 def case_sim_controls(args, driver):
     # One camera over the whole field: each vision frame is one packet, one snapshot, and its
     # raw detections are everything the vision saw then. The scripted opponent costs little,
-    # so that as fast as possible is well above real time on a busy machine too.
-    rd = Rd([args.rd, "sim", "--duration", "120", "--speed", "1", "--seed", "3", "--quiet", "--playbook", args.playbook,
+    # so that as fast as possible is well above real time on a busy machine too. A long match:
+    # as fast as possible runs some 100 simulated seconds in the seconds it is measured.
+    rd = Rd([args.rd, "sim", "--duration", "1200", "--speed", "1", "--seed", "3", "--quiet", "--playbook", args.playbook,
              "--camera-columns", "1", "--camera-rows", "1", "--opponent", "scripted"], args.work, "sim-controls")
     try:
         driver.get(rd.url)
@@ -542,8 +543,9 @@ def case_sim_controls(args, driver):
         check(math.dist(seen, target) < 0.03, f"the vision sees the ball at {seen}, put at {target}")
         check(f["timeline"]["paused"], "still paused after the placement's frame")
         # The tracker takes it some frames later, stepped: a jump is not the ball until a ball at
-        # 10 m/s could have gone that far unseen (its track dies after 1 s unseen: 59 frames).
-        for tracker_frames in range(60):
+        # 10 m/s could have gone that far unseen, and at the latest when the old track dies after
+        # 1 s unseen (60 frames; a chip flight in the air when it was paused also ends then).
+        for tracker_frames in range(75):
             if f["snapshot"]["ball"] and math.dist(f["snapshot"]["ball"]["pos_m"], target) < 0.03:
                 break
             seq = f["snapshot"]["sequence"]

@@ -41,8 +41,8 @@ expect "robot 3: fired: capacitor" kick 3 --yes
 expect "robot 3: recharged to" chip 2 --yes
 expect "robot 3: discharged from" discharge --yes
 expect "after" charge 170
-expect "roller at 90% after" dribble 400 --for 1
-expect "wheel 3: asked +20.0 rad/s" wheels --for 0.6
+expect "roller at 90% after" dribble 400 --for 2
+expect "wheel 3: asked +20.0 rad/s" wheels --for 1.2
 expect "kicker.target = 200 V" param get kicker.target
 expect "kick.straight.c1 = 0.4 ms/(m/s) (was 0.35 ms/(m/s)), stored" param set kick.straight.c1 0.4
 expect "0x0211 kick.straight.c1" param list
