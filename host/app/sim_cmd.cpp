@@ -85,6 +85,9 @@ CLI::App* add_sim_command(CLI::App& app, SimOptions& o) {
     c->add_option("--speed", o.speed, "Simulated seconds per wall second (0: as fast as possible)")
         ->check(CLI::NonNegativeNumber);
     c->add_option("--seed", o.seed, "Seed of every random thing in the match (same seed, same match)");
+    c->add_option("--threads", o.threads,
+                  "2 (the default): the two teams' host loops on two threads; 1: one thread. The same match either way")
+        ->check(CLI::Range(1, 2));
     c->add_option("--opponent", o.opponent,
                   "playbook (our play book on the other side), scripted (chase and shoot) or external (another "
                   "team's software, through the control ports)")
@@ -153,6 +156,7 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
     mc.game.can_place_ball[static_cast<std::size_t>(ours)] = teams_place;
     mc.game.can_place_ball[static_cast<std::size_t>(theirs)] = teams_place && o.opponent != "scripted";
     mc.duration_s = o.duration_s;
+    mc.parallel_teams = o.threads > 1;
     const bool external = o.opponent == "external";
     // Another team's software lives in real time: paced, and on the league's simulation addresses.
     mc.speed = o.speed ? *o.speed : (o.headless && !external ? 0.0 : 1.0);

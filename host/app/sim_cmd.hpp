@@ -16,6 +16,7 @@ struct SimOptions {
     bool headless = false;
     std::optional<double> speed;  // default: 0 with --headless, else 1
     std::uint64_t seed = 1;
+    int threads = 2;  // 2: the two teams' host loops side by side (the same match as on 1)
     std::string opponent = "scripted";
     std::string placement = "controller";  // controller | team
     std::optional<std::string> team;

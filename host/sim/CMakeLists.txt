@@ -24,15 +24,17 @@ if(RD_FUZZ)
     target_compile_options(rd_sim_remote PRIVATE -fsanitize=fuzzer-no-link)  # coverage guides its decoders' fuzzers
 endif()
 
+find_package(Threads REQUIRED)
 add_library(rd_sim STATIC
     src/game_controller.cpp
     src/match.cpp
     src/match_control.cpp
     src/match_stats.cpp
     src/scripted_opponent.cpp
+    src/side_worker.cpp
     src/team_host.cpp
     src/vision_emitter.cpp)
 target_include_directories(rd_sim PUBLIC include)
 target_link_libraries(rd_sim PUBLIC rd_sim_physics rd_sim_remote rd_loop rd_radio rd_referee rd_vision rd_soccer_decision rd_config
-                      PRIVATE fmt::fmt)
+                      Threads::Threads PRIVATE fmt::fmt)
 rd_target_defaults(rd_sim)

@@ -90,6 +90,7 @@ Result<std::unique_ptr<Match>, MatchError> Match::create(const MatchConfig& conf
         if (!p) return fail(MatchError::Setup, "control ports: " + p.message());
         m->ports_ = std::move(p.value());
     }
+    if (config.parallel_teams && m->teams_[0] && m->teams_[1]) m->side_ = std::make_unique<SideWorker>();
     m->link_state_.assign(2 * config.world.field.robots_per_team, 0);
     m->place_start();
     m->world_->physics().place_ball({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
@@ -196,9 +197,18 @@ Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
     }
     if (count[0] + count[1] == 0) return Ok{};
     const auto start = std::chrono::steady_clock::now();
-    for (std::size_t t = 0; t < 2; ++t)
-        if (teams_[t])
-            if (auto r = teams_[t]->receive(count[t]); !r) return fail(MatchError::Run, r.message());
+    std::array<Result<Ok, TeamError>, 2> received{Ok{}, Ok{}};
+    const auto receive = [&](std::size_t t) {
+        if (teams_[t]) received[t] = teams_[t]->receive(count[t]);
+    };
+    if (side_ && count[0] > 0 && count[1] > 0) {
+        side_->run_beside([&] { receive(1); }, [&] { receive(0); });
+    } else {
+        receive(0);
+        receive(1);
+    }
+    for (const auto& r : received)
+        if (!r) return fail(MatchError::Run, r.message());
     host_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (due > 0) ++frames_;
     return Ok{};

@@ -2,7 +2,7 @@
 #   1. a match against the scripted opponent completes with legal play by us (no STOP
 #      speed or distance breach, no robot near the other's defense area while the ball is
 #      out of play), and the ball is intercepted and shot at goal by us;
-#   2. the same seed and options give the same JSON;
+#   2. the same seed and options give the same JSON, on one thread or two;
 #   3. the recording replays through rd replay with our telemetry accepted;
 #   4. a robot whose radio link is cut stops within its failsafe time: the link is lost
 #      250 ms after the last frame, and the firmware ramps its velocity setpoint to zero
@@ -60,6 +60,13 @@ endif()
 sim(match2 ${match})
 if(NOT first STREQUAL json)
     message(FATAL_ERROR "the same seed gave different results:\n${first}\n${json}")
+endif()
+# ... whether the two teams' loops (our play book on both sides) run on two threads or one.
+sim(self-threads-2 --duration 20 --seed 2 --opponent playbook)
+set(two "${json}")
+sim(self-threads-1 --duration 20 --seed 2 --opponent playbook --threads 1)
+if(NOT two STREQUAL json)
+    message(FATAL_ERROR "the teams on two threads played another match than on one:\n${two}\n${json}")
 endif()
 
 # 3. The recording replays.

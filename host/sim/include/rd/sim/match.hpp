@@ -20,6 +20,7 @@
 #include "rd/sim/control_ports.hpp"
 #include "rd/sim/match_control.hpp"
 #include "rd/sim/match_stats.hpp"
+#include "rd/sim/side_worker.hpp"
 #include "rd/sim/team_host.hpp"
 #include "rd/sim/udp_sender.hpp"
 #include "rd/sim/vision_emitter.hpp"
@@ -58,6 +59,8 @@ struct MatchConfig {
     // ports) and no host of ours plays it. The latency team must not be external.
     std::array<bool, 2> external{};
     std::optional<ControlPortsConfig> control_ports;  // listen for other teams' software
+    // The two teams' host loops on two threads (the same match either way, byte for byte).
+    bool parallel_teams = true;
 };
 
 struct LatencySample {
@@ -169,6 +172,7 @@ class Match {
     std::unique_ptr<RemoteDriver> remote_;
     std::unique_ptr<ControlPorts> ports_;
     std::vector<std::uint8_t> drain_;  // an external team's host modem's telemetry, read to nobody
+    std::unique_ptr<SideWorker> side_;  // the blue team's loop beside the yellow one's (parallel_teams)
 };
 
 }  // namespace rd::sim
