@@ -171,7 +171,7 @@ class Match {
     MatchControl* control_ = nullptr;  // run()'s, told of each vision frame delivered
     std::unique_ptr<RemoteDriver> remote_;
     std::unique_ptr<ControlPorts> ports_;
-    std::vector<std::uint8_t> drain_;  // an external team's host modem's telemetry, read to nobody
+    std::vector<std::uint8_t> drain_;   // an external team's host modem's telemetry, read to nobody
     std::unique_ptr<SideWorker> side_;  // the blue team's loop beside the yellow one's (parallel_teams)
 };
 

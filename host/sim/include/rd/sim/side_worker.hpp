@@ -12,7 +12,7 @@
 namespace rd::sim {
 
 class SideWorker {
-public:
+   public:
     SideWorker();
     ~SideWorker();
     SideWorker(const SideWorker&) = delete;
@@ -21,7 +21,7 @@ public:
     // Runs `job` on the worker and `here` on the calling thread; returns when both are done.
     void run_beside(const std::function<void()>& job, const std::function<void()>& here);
 
-private:
+   private:
     void serve();
 
     std::mutex mutex_;
