@@ -15,6 +15,7 @@ set(_protos
     grsim_commands.proto
     grsim_replacement.proto
     grsim_packet.proto
+    grsim_robotstatus.proto
     ssl_simulation_error.proto
     ssl_simulation_config.proto
     ssl_simulation_control.proto

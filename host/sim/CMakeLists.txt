@@ -13,6 +13,7 @@ rd_target_defaults(rd_sim_physics)
 add_library(rd_sim_remote STATIC
     src/control_ports.cpp
     src/grsim_decoder.cpp
+    src/grsim_status.cpp
     src/remote_driver.cpp
     src/sim_protocol.cpp
     src/udp_endpoint.cpp

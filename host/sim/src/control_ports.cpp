@@ -1,5 +1,6 @@
 #include "rd/sim/control_ports.hpp"
 
+#include <arpa/inet.h>
 #include <poll.h>
 
 #include "rd/sim/grsim_decoder.hpp"
@@ -21,7 +22,7 @@ Result<std::unique_ptr<ControlPorts>, SendError> ControlPorts::open(const Contro
         if (!e) return fail(e.error(), e.message());
         endpoints.push_back(std::move(e.value()));
     }
-    return std::unique_ptr<ControlPorts>(new ControlPorts(driver, std::move(endpoints)));
+    return std::unique_ptr<ControlPorts>(new ControlPorts(config, driver, std::move(endpoints)));
 }
 
 void ControlPorts::poll() {
@@ -38,7 +39,7 @@ void ControlPorts::poll() {
             }
             const std::span<const std::uint8_t> bytes(buffer_.data(), *n);
             switch (static_cast<ControlPort>(i)) {
-                case ControlPort::Grsim: on_grsim(bytes); break;
+                case ControlPort::Grsim: on_grsim(bytes, from); break;
                 case ControlPort::Simulator: on_simulator(bytes, from); break;
                 case ControlPort::Blue: on_robot_control(bytes, from, TeamColor::Blue); break;
                 case ControlPort::Yellow: on_robot_control(bytes, from, TeamColor::Yellow); break;
@@ -47,8 +48,9 @@ void ControlPorts::poll() {
     }
 }
 
-void ControlPorts::on_grsim(std::span<const std::uint8_t> bytes) {
+void ControlPorts::on_grsim(std::span<const std::uint8_t> bytes, const Peer& from) {
     ++stats_.grsim_packets;
+    grsim_sender_ = from;
     auto p = decode_grsim_packet(bytes);
     if (!p) {
         ++stats_.malformed;
@@ -60,6 +62,24 @@ void ControlPorts::on_grsim(std::span<const std::uint8_t> bytes) {
     if (p.value().ball) driver_.teleport_ball(*p.value().ball);
     for (const RobotTeleport& t : p.value().robots)
         if (auto issue = driver_.teleport_robot(t)) note(*issue);
+}
+
+void ControlPorts::send_status(std::span<const KickRecord> kicks) {
+    if (!grsim_sender_) return;
+    for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+        now_.assign(driver_.robots_per_team(), {});
+        for (std::size_t id = 0; id < now_.size(); ++id)
+            now_[id].infrared = driver_.ball_contact(team, static_cast<std::uint32_t>(id));
+        for (const KickRecord& k : kicks) {
+            if (k.team != team || k.robot_id >= now_.size()) continue;
+            (k.chip ? now_[k.robot_id].chip_kick : now_[k.robot_id].flat_kick) = true;
+        }
+        const auto bytes = status_.changes(team, now_);
+        if (bytes.empty()) continue;
+        const std::uint16_t port = team == TeamColor::Blue ? config_.grsim_status_blue : config_.grsim_status_yellow;
+        endpoints_[static_cast<std::size_t>(ControlPort::Grsim)].answer({grsim_sender_->address, htons(port)}, bytes);
+        ++stats_.grsim_status;
+    }
 }
 
 void ControlPorts::on_simulator(std::span<const std::uint8_t> bytes, const Peer& from) {

@@ -236,8 +236,11 @@ void Match::watch_latency(std::int64_t now_ns) {
     }
 }
 
-void Match::serve_remote() {
-    if (ports_) ports_->poll();
+void Match::serve_remote(std::span<const KickRecord> kicks) {
+    if (ports_) {
+        ports_->poll();
+        ports_->send_status(kicks);
+    }
     // The telemetry an external team's robots send reaches its host modem; nobody reads it there.
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
         if (!config_.external[at(team)]) continue;
@@ -280,7 +283,7 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
         for (auto& team : teams_)
             if (team)
                 if (auto r = team->poll_radio(clock_.now_ns()); !r) return fail(MatchError::Run, r.message());
-        serve_remote();
+        serve_remote(kicks);
         // Link cuts and the failsafe.
         for (std::size_t i = 0; i < cuts_.size(); ++i) {
             CutResult& c = cuts_[i];

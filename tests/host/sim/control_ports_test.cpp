@@ -9,6 +9,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -46,6 +47,12 @@ class Client {
         (void)::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a);
     }
     ~Client() { ::close(fd_); }
+    [[nodiscard]] std::uint16_t port() const {
+        sockaddr_in a{};
+        socklen_t n = sizeof a;
+        (void)::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &n);
+        return ntohs(a.sin_port);
+    }
     Client(const Client&) = delete;
     Client& operator=(const Client&) = delete;
     void send(std::uint16_t port, const std::vector<std::uint8_t>& bytes) const {
@@ -70,14 +77,15 @@ class Client {
 
 // The simulated field with its robots spread out, the control ports on free ports.
 struct Field {
-    explicit Field(std::array<bool, 2> external) : world(sim::WorldConfig{}), driver(world, external) {
+    explicit Field(std::array<bool, 2> external, sim::ControlPortsConfig config = {"127.0.0.1", 0, 0, 0, 0})
+        : world(sim::WorldConfig{}), driver(world, external) {
         for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue})
             for (std::size_t id = 0; id < world.robots_per_team(); ++id)
                 world.place_robot(team, id,
                                   {team == TeamColor::Yellow ? 1.0 : -1.0, -2.0 + 0.8 * static_cast<double>(id)}, 0.0);
         world.physics().place_ball({-3.0, 2.5, 0.0}, {0.0, 0.0, 0.0});
         world.power_on();
-        auto p = sim::ControlPorts::open({"127.0.0.1", 0, 0, 0, 0}, driver);
+        auto p = sim::ControlPorts::open(config, driver);
         CHECK_TRUE(p.ok());
         ports = std::move(p.value());
         run_ms(100);
@@ -88,6 +96,7 @@ struct Field {
         for (int i = 0; i < ms; ++i) {
             ports->poll();
             world.step_ms();
+            ports->send_status(world.take_kicks());
         }
     }
     // Reads until `datagrams` more have come in (waiting up to 50 ms for them).
@@ -111,9 +120,9 @@ struct Field {
 
 std::uint16_t port(const Field& f, sim::ControlPort which) { return f.ports->port(which); }
 
-std::vector<std::uint8_t> grsim_forward(std::uint32_t id, bool yellow, float forward) {
+std::vector<std::uint8_t> grsim_forward(std::uint32_t id, bool yellow, float forward, float kick_mps = 0.0f) {
     Wire r;
-    r.varint(1, id).f32(2, 0).f32(3, 0).f32(4, forward).f32(5, 0).f32(6, 0).boolean(7, false).boolean(8, false);
+    r.varint(1, id).f32(2, kick_mps).f32(3, 0).f32(4, forward).f32(5, 0).f32(6, 0).boolean(7, false).boolean(8, false);
     Wire commands;
     commands.f64(1, 0.0).boolean(2, yellow).message(3, r);
     return Wire().message(1, commands).bytes();
@@ -167,6 +176,59 @@ TEST(ControlPorts, GrsimCommandDrivesAnExternalRobotThroughItsFirmware) {
     // Commands stop: the firmware's failsafe brakes the robot.
     f.run_ms(1000);
     CHECK(f.world.robot_state(TeamColor::Yellow, 2).vel_mps.norm() < 0.05);
+}
+
+// grSim's robot status: yellow robot 2 drives onto the ball with its kicker armed. The
+// sender hears, on its yellow status port, the infrared coming on, the straight kick, and
+// the infrared going off; only robots that changed, nothing on the blue port.
+TEST(ControlPorts, GrsimRobotStatusTellsTheSenderOfInfraredAndKicks) {
+    Client client;  // sends the commands and listens on the yellow status port
+    const Client blue;
+    Field f({true, false}, {"127.0.0.1", 0, 0, 0, 0, blue.port(), client.port()});
+    const auto robot = f.world.robot_state(TeamColor::Yellow, 2).pos_m;
+    f.world.physics().place_ball({robot.x() + 0.35, robot.y(), 0.0}, {0.0, 0.0, 0.0});
+    struct Seen {
+        std::uint64_t id;
+        bool infrared, flat, chip;
+    };
+    std::vector<Seen> seen;
+    std::size_t messages = 0;
+    const auto hear = [&](int wait_ms) {
+        for (auto bytes = client.receive(wait_ms); !bytes.empty(); bytes = client.receive(5)) {
+            const WireMessage m(bytes);
+            CHECK_TRUE(m.ok());
+            ++messages;
+            for (const auto& r : m.all(1)) {
+                const WireMessage s(r.bytes);
+                CHECK_TRUE(s.ok() && s.field(1) && s.field(2) && s.field(3) && s.field(4));
+                seen.push_back(
+                    {s.field(1)->value, s.field(2)->value != 0, s.field(3)->value != 0, s.field(4)->value != 0});
+            }
+        }
+    };
+    for (int frame = 0; frame < 120 && f.world.physics().ball().vel_mps.norm() < 1.0; ++frame) {
+        client.send(port(f, sim::ControlPort::Grsim), grsim_forward(2, true, 0.5f, 3.0f));
+        f.settle();
+        f.run_ms(16);
+        hear(5);
+    }
+    f.run_ms(100);
+    hear(20);
+    CHECK(f.world.physics().ball().vel_mps.norm() > 1.0);  // it was kicked
+    CHECK(messages >= 3);
+    for (const Seen& s : seen) LONGS_EQUAL(2, s.id);  // nobody else changed
+    const auto at = [&](auto pred) { return std::find_if(seen.begin(), seen.end(), pred) - seen.begin(); };
+    const auto ir_on = at([](const Seen& s) { return s.infrared; });
+    const auto kick = at([](const Seen& s) { return s.flat; });
+    const auto ir_off = at([&](const Seen& s) { return !s.infrared && !s.flat && &s - seen.data() > kick; });
+    CHECK(ir_on < static_cast<std::ptrdiff_t>(seen.size()));
+    CHECK(kick < static_cast<std::ptrdiff_t>(seen.size()));
+    CHECK(ir_off < static_cast<std::ptrdiff_t>(seen.size()));
+    CHECK(ir_on <= kick);
+    CHECK(kick < ir_off);
+    for (const Seen& s : seen) CHECK_FALSE(s.chip);
+    CHECK(blue.receive(0).empty());  // blue's robots did nothing: no status on its port
+    CHECK(f.ports->stats().grsim_status >= 3);
 }
 
 TEST(ControlPorts, GrsimCommandsForOurOwnTeamAreRefused) {

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -139,7 +140,7 @@ class Match {
     [[nodiscard]] Result<Ok, MatchError> deliver(std::int64_t now_ns);
     void watch_latency(std::int64_t now_ns);
     [[nodiscard]] const std::vector<TruthRobot>& truth();
-    void serve_remote();
+    void serve_remote(std::span<const KickRecord> kicks);
 
     struct Sent {
         std::uint16_t sequence = 0;

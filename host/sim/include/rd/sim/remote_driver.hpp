@@ -43,6 +43,7 @@ class RemoteDriver {
     [[nodiscard]] std::optional<RemoteIssue> teleport_robot(const RobotTeleport& t);
     // The ball touches the robot's dribbler (at its kick bar, or held).
     [[nodiscard]] bool ball_contact(TeamColor team, std::uint32_t id) const;
+    [[nodiscard]] std::size_t robots_per_team() const { return world_.robots_per_team(); }
     [[nodiscard]] bool external(TeamColor team) const { return external_[static_cast<std::size_t>(team)]; }
     [[nodiscard]] const RemoteStats& stats() const { return stats_; }
 
