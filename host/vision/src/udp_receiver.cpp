@@ -97,13 +97,16 @@ bool UdpReceiver::wait_any(std::span<const UdpReceiver* const> receivers, int ti
 }
 
 Result<std::optional<std::size_t>, SocketError> UdpReceiver::receive(std::span<std::uint8_t> buffer, int timeout_ms) {
-    pollfd p{fd_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, timeout_ms);
-    if (ready < 0) {
-        if (errno == EINTR) return std::optional<std::size_t>{};
-        return fail(SocketError::Receive, errno_text("poll"));
+    // Without a wait the non-blocking read alone says whether one waits: one system call, not two.
+    if (timeout_ms != 0) {
+        pollfd p{fd_, POLLIN, 0};
+        const int ready = ::poll(&p, 1, timeout_ms);
+        if (ready < 0) {
+            if (errno == EINTR) return std::optional<std::size_t>{};
+            return fail(SocketError::Receive, errno_text("poll"));
+        }
+        if (ready == 0) return std::optional<std::size_t>{};
     }
-    if (ready == 0) return std::optional<std::size_t>{};
     const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), MSG_DONTWAIT | MSG_TRUNC);
     if (n < 0) {
         if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return std::optional<std::size_t>{};
