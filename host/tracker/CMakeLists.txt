@@ -3,6 +3,7 @@ add_library(rd_tracker STATIC
     src/ball_filter.cpp
     src/ball_flight.cpp
     src/ball_tracker.cpp
+    src/kick_fit.cpp
     src/robot_model_filter.cpp
     src/robot_filter.cpp
     src/robot_tracker.cpp

@@ -41,9 +41,11 @@ void rolling_table() {
     }
 }
 
-// The worst over kicks at 8 instants spread over a camera frame period.
+// The worst over kicks at 8 instants spread over a frame period, in the first 100 ms
+// after the kick: at every instant (strict), and from the frame that brings the 1st, 2nd
+// and 3rd detection showing the kick to the tracker (no tracker can know of it sooner).
 struct KickResult {
-    Worst pos, vel, seen_pos, seen_vel, settle;
+    Worst pos[4], vel[4], settle;
     Rmse later_pos, later_vel;
 };
 
@@ -58,15 +60,14 @@ KickResult kick_row(double decel, double speed, double spin, bool model) {
         const WorldScene s =
             kick_scene({decel, 21 + static_cast<std::uint64_t>(phase), {}}, speed, spin, phase / 480.0);
         const double t_kick = s.world->events().front().t_s;
-        auto a = make_tracker(s, model);
-        const auto first = score_ball(a, s.frames, *s.world, after_events(*s.world, BallEventKind::Kick));
-        r.pos.add(first.worst_pos_m.value);
-        r.vel.add(first.worst_vel_mps.value);
-        auto b = make_tracker(s, model);
-        const auto seen =
-            score_ball(b, s.frames, *s.world, after_detections(*s.world, s.frames, BallEventKind::Kick, 2));
-        r.seen_pos.add(seen.worst_pos_m.value);
-        r.seen_vel.add(seen.worst_vel_mps.value);
+        for (int w = 0; w < 4; ++w) {
+            auto t = make_tracker(s, model);
+            const auto score =
+                w == 0 ? score_ball(t, s.frames, *s.world, after_events(*s.world, BallEventKind::Kick))
+                       : score_ball(t, s.frames, *s.world, after_detections(*s.world, s.frames, BallEventKind::Kick, w));
+            r.pos[w].add(score.worst_pos_m.value);
+            r.vel[w].add(score.worst_vel_mps.value);
+        }
         auto c = make_tracker(s, model);
         r.settle.add(settle_time(c, s.frames, *s.world, t_kick, 0.5));
         auto d = make_tracker(s, model);
@@ -80,11 +81,13 @@ KickResult kick_row(double decel, double speed, double spin, bool model) {
 
 void kick_table(bool quick) {
     std::printf(
-        "\nKicked from rest (slides, then rolls), 8 kick instants spread over a frame period, worst of them: in the "
-        "first 100 ms\n(all instants / from the second detection after the kick on), the last instant the velocity "
-        "is off by > 0.5 m/s,\nand RMSE from 0.1 s to 1 s after the kick (slide, switch, roll)\n");
-    std::printf("%-6s %-5s %-5s %-6s | %9s %8s | %9s %8s | %9s | %8s %7s\n", "decel", "kick", "spin", "model",
-                "worst_mm", "worst_v", "seen_mm", "seen_v", "settle_ms", "pos_mm", "vel");
+        "\nKicked from rest (slides, then rolls), 8 kick instants spread over a frame period, worst of them in the "
+        "first 100 ms:\nall instants (strict) / from the frame that brings the 1st, 2nd, 3rd detection showing the "
+        "kick; the last instant\nthe velocity is off by > 0.5 m/s (from the kick); RMSE from 0.1 s to 1 s after the "
+        "kick (slide, switch, roll)\n");
+    std::printf("%-5s %-4s %-4s %-5s | %6s %5s | %6s %5s | %6s %5s | %6s %5s | %6s | %6s %5s\n", "decel", "kick",
+                "spin", "model", "all_mm", "all_v", "1st_mm", "1st_v", "2nd_mm", "2nd_v", "3rd_mm", "3rd_v", "set_ms",
+                "pos_mm", "vel");
     for (const double decel : kDecels) {
         if (quick && decel != 0.5) continue;
         for (const double speed : {3.0, 4.5, 6.0}) {
@@ -92,9 +95,10 @@ void kick_table(bool quick) {
                 if (spin != 0.0 && speed != 4.5) continue;
                 for (const bool model : {false, true}) {
                     const KickResult r = kick_row(decel, speed, spin, model);
-                    std::printf("%-6.2f %-5.1f %-5.2f %-6s | %9.1f %8.2f | %9.1f %8.2f | %9.0f | %8.2f %7.3f\n", decel,
-                                speed, spin, model ? "yes" : "no", mm(r.pos.value), r.vel.value, mm(r.seen_pos.value),
-                                r.seen_vel.value, r.settle.value * 1e3, mm(r.later_pos.value()), r.later_vel.value());
+                    std::printf("%-5.2f %-4.1f %-4.2f %-5s |", decel, speed, spin, model ? "yes" : "no");
+                    for (int w = 0; w < 4; ++w) std::printf(" %6.1f %5.2f |", mm(r.pos[w].value), r.vel[w].value);
+                    std::printf(" %6.0f | %6.2f %5.3f\n", r.settle.value * 1e3, mm(r.later_pos.value()),
+                                r.later_vel.value());
                 }
             }
         }
@@ -102,18 +106,22 @@ void kick_table(bool quick) {
 }
 
 void bounce_row(const char* name, const WorldScene& s, BallEventKind kind) {
-    auto a = make_tracker(s, false);
-    const auto all = score_ball(a, s.frames, *s.world, after_events(*s.world, kind));
-    auto b = make_tracker(s, false);
-    const auto seen = score_ball(b, s.frames, *s.world, after_detections(*s.world, s.frames, kind, 2));
-    std::printf("%-52s %9.1f %9.2f | %9.1f %9.2f\n", name, mm(all.worst_pos_m.value), all.worst_vel_mps.value,
-                mm(seen.worst_pos_m.value), seen.worst_vel_mps.value);
+    std::printf("%-44s", name);
+    for (int w = 0; w < 3; ++w) {
+        auto t = make_tracker(s, false);
+        const auto r = w == 0 ? score_ball(t, s.frames, *s.world, after_events(*s.world, kind))
+                              : score_ball(t, s.frames, *s.world, after_detections(*s.world, s.frames, kind, w));
+        std::printf(" | %6.1f %5.2f", mm(r.worst_pos_m.value), r.worst_vel_mps.value);
+    }
+    std::printf("\n");
 }
 
 void bounce_table(bool quick) {
     std::printf(
-        "\nBounces: worst error in the first 100 ms after the bounce (all instants / from the second detection on)\n");
-    std::printf("%-52s %9s %9s | %9s %9s\n", "scene", "worst_mm", "worst_v", "seen_mm", "seen_v");
+        "\nBounces: worst error in the first 100 ms after the bounce (all instants / from the frame that brings the "
+        "1st, 2nd\ndetection showing it)\n");
+    std::printf("%-44s | %6s %5s | %6s %5s | %6s %5s\n", "scene", "all_mm", "all_v", "1st_mm", "1st_v", "2nd_mm",
+                "2nd_v");
     for (const double decel : {0.35, 0.7}) {
         if (quick && decel != 0.35) continue;
         for (const double angle : {0.0, 30.0, 60.0}) {

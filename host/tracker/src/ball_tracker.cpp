@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "rd/tracker/kick_fit.hpp"
+
 namespace rd::tracker {
 
 namespace {
@@ -17,8 +19,12 @@ constexpr double kKickHeightSigma_m = 0.05;  // a chip's height at its first det
 constexpr double kFitChi2PerDof = 4.0;       // a flight that fits worse than this is none
 constexpr double kOutlierSigmas = 4.0;
 constexpr int kMaxHopsPerFrame = 8;
-constexpr double kRefitSpan_s = 0.04;      // the kick's line refitted over its first detections,
-constexpr double kRefitMinSpan_s = 0.012;  // ... once they span this much (closer, the filter knows better)
+constexpr double kRefitSpan_s = 0.04;      // the kick refitted over its first detections,
+constexpr double kRefitMinSpan_s = 0.012;  // ... without the rest before it: once they span this much
+constexpr double kRestSpan_s = 0.1;        // the detections of a ball at rest kept to anchor its kick
+constexpr std::size_t kMaxRestSeen = 12;
+constexpr double kMinSpeedSigma = 0.1;
+constexpr double kMaxKickSpeed_mps = 6.5;  // the rules' limit: a kick from rest is taken to be no faster
 
 }  // namespace
 
@@ -101,7 +107,9 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown) {
     // A new ball: what follows may be a chip (a kick from rest: see process_ground).
     if (!main_) {
         since_kick_.clear();
+        rest_seen_.clear();
         from_rest_ = false;
+        kick_ = 0;
     }
     BallKinematics k;
     k.pos_m = z;
@@ -127,6 +135,9 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown) {
     // Kicked from rest: the ball leaves along the line from where it lay; only its speed is unknown.
     const double jump = main_ ? (z - main_->filter.pos_m()).norm() : 0.0;
     if (main_ && main_->filter.vel_mps().norm() < kAtRest_mps && jump > 2.0 * sp && k.vel_mps.norm() > 0.0) {
+        // A jump shown at once (away from the robot, or with none near) begins a kick to fit;
+        // one hidden until the next detection agrees is more likely noise at the robot.
+        if (shown) challenger_->kick = kick_ = ++kicks_;
         const Eigen::Vector2d u = k.vel_mps.normalized();
         const double across = speed_sigma * std::min(1.0, 2.0 * sp / jump) + 0.1;
         challenger_->filter.set_velocity_covariance(u * u.transpose() * (speed_sigma * speed_sigma) +
@@ -168,25 +179,56 @@ void BallTracker::note_kick_detection(const Eigen::Vector2d& z, std::uint32_t ca
         try_chip(t);
 }
 
+void BallTracker::note_rest(const Eigen::Vector2d& z, double t) {
+    std::erase_if(rest_seen_, [t](const SeenBall& s) { return t - s.t_s > kRestSpan_s; });
+    if (rest_seen_.size() >= kMaxRestSeen) rest_seen_.erase(rest_seen_.begin());
+    rest_seen_.push_back({t, z, Eigen::Vector3d::Zero()});
+}
+
 void BallTracker::refit_kick() {
     // Just after a kick the filter knows the speed from a prior and two or three detections;
-    // the line through all of them since the kick knows it better. Once the filter has
-    // seen enough it is left alone.
+    // a fit of the kick to all of them and to the ball lying before knows it better. Once
+    // the filter has seen enough it is left alone.
     const double span = since_kick_.back().t_s - since_kick_.front().t_s;
-    if (!from_rest_ || span < kRefitMinSpan_s || span > kRefitSpan_s) return;
+    if (!from_rest_ || span > kRefitSpan_s) return;
     Track* track = challenger_ ? &*challenger_ : (main_ ? &*main_ : nullptr);
     if (track == nullptr) return;
-    const auto line = fit_ground(since_kick_, learnt_slide_decel_, config_.meas_sigma_m);
-    if (!line || line->chi2 > kFitChi2PerDof * std::max(1, line->dof)) return;
+    // The kick's own track (its challenger, or the track it became) is fitted to the kick.
+    const bool kicked = kick_ != 0 && track->kick == kick_;
     BallKinematics k;
-    k.pos_m = line->pos_m;
-    k.vel_mps = line->vel_mps;
     k.spin_vel_mps = track->filter.kinematics().spin_vel_mps;
     const double sp = config_.meas_sigma_m;
-    const double sv = 2.0 * sp / span + 0.1;
-    track->filter = BallFilter(k, Eigen::Vector4d(sp, sp, sv, sv), track->filter.roll_decel_mps2(),
+    Eigen::Matrix2d vel_cov;
+    double t_fit = 0.0;
+    const auto kick = kicked ? fit_kick(rest_seen_, since_kick_, learnt_slide_decel_, config_.meas_sigma_m,
+                                        kMaxKickSpeed_mps)
+                             : std::nullopt;
+    // Slower than a ball at rest: no kick, the jump was noise (or the ball nudged).
+    if (kick && kick->vel_mps.norm() < kAtRest_mps) kick_ = 0;
+    if (kick && kick_ != 0 && kick->chi2 <= kFitChi2PerDof * std::max(1, kick->dof)) {
+        k.pos_m = kick->pos_m;
+        k.vel_mps = kick->vel_mps;
+        t_fit = kick->t_s;
+        const Eigen::Vector2d u = kick->vel_mps.norm() > 0.0 ? kick->vel_mps.normalized().eval()
+                                                             : Eigen::Vector2d::UnitX().eval();
+        const double along = std::max(kMinSpeedSigma, kick->speed_sigma_mps);
+        const double across = std::max(kMinSpeedSigma, kick->cross_sigma_mps);
+        vel_cov = u * u.transpose() * (along * along) + (Eigen::Matrix2d::Identity() - u * u.transpose()) * (across * across);
+    } else {
+        // No rest to anchor it (or it does not fit one): the line through the detections alone.
+        if (span < kRefitMinSpan_s) return;
+        const auto line = fit_ground(since_kick_, learnt_slide_decel_, config_.meas_sigma_m);
+        if (!line || line->chi2 > kFitChi2PerDof * std::max(1, line->dof)) return;
+        k.pos_m = line->pos_m;
+        k.vel_mps = line->vel_mps;
+        t_fit = line->t_s;
+        const double sv = 2.0 * sp / span + 0.1;
+        vel_cov = Eigen::Matrix2d::Identity() * (sv * sv);
+    }
+    track->filter = BallFilter(k, Eigen::Vector4d(sp, sp, 1.0, 1.0), track->filter.roll_decel_mps2(),
                                track->filter.slide_decel_mps2(),
-                               track->filter.covariance().diagonal().tail<2>().cwiseSqrt(), line->t_s);
+                               track->filter.covariance().diagonal().tail<2>().cwiseSqrt(), t_fit);
+    track->filter.set_velocity_covariance(vel_cov);
 }
 
 void BallTracker::try_chip(double t) {
@@ -315,8 +357,11 @@ std::optional<Eigen::Vector2d> BallTracker::process_ground(const vision::Detecti
                     since_kick_.clear();
                     resting_ = true;
                     from_rest_ = true;
+                    note_rest(z->pos_m, t);
                 }
-                challenger_.reset();  // the old track holds: the challenger was an outlier
+                // The old track holds: the challenger was an outlier, and no kick began.
+                if (main_->filter.vel_mps().norm() < kAtRest_mps) kick_ = 0;
+                challenger_.reset();
             }
             fuse(*main_, z->pos_m, t);
             learnt_roll_decel_ = main_->filter.roll_decel_mps2();

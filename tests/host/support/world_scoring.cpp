@@ -29,11 +29,17 @@ Window after_events(const BallWorld& world, BallEventKind kind, double span_s) {
 
 BallScore score_ball(tracker::Tracker& tracker, const std::vector<Measurement>& frames, const BallWorld& world,
                      const Window& window) {
+    return score_ball(tracker, frames, world, [&window](std::size_t, double t) { return window(t); });
+}
+
+BallScore score_ball(tracker::Tracker& tracker, const std::vector<Measurement>& frames, const BallWorld& world,
+                     const FrameWindow& window) {
     BallScore s;
-    for (const Measurement& m : frames) {
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const Measurement& m = frames[i];
         tracker.process(m.frame);
         const double t = tracker.latest_s();
-        if (!window(t)) continue;
+        if (!window(i, t)) continue;
         for (const auto& b : m.frame.balls) s.raw_m.add((b.pos_m - *m.truth.ball_m).norm());
         const auto est = tracker.estimates();
         if (!est.ball) {
@@ -78,27 +84,32 @@ int frames_to_find(tracker::Tracker& tracker, const std::vector<Measurement>& fr
     return 0;
 }
 
-Window after_detections(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind, int n,
-                        double span_s) {
-    std::vector<std::pair<double, double>> spans;
+FrameWindow after_detections(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,
+                             int n, double span_s) {
+    struct Span {
+        std::size_t from_frame;
+        double until_s;
+    };
+    std::vector<Span> spans;
     for (const BallEvent& e : world.events()) {
         if (e.kind != kind) continue;
         // A detection shows the event once the ball is 1 cm (3 sigma) off the path it
         // was on; frames are in the order they were sent.
         const BallState at = world.truth_at(e.t_s);
         const Eigen::Vector2d before = world.truth_at(e.t_s - 0.001).vel_mps;
-        std::vector<double> shown;
-        for (const Measurement& m : frames) {
+        int shown = 0;
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+            const Measurement& m = frames[i];
             if (m.frame.balls.empty() || m.frame.t_capture_s < e.t_s) continue;
             const Eigen::Vector2d old_path = at.pos_m + before * (m.frame.t_capture_s - e.t_s);
-            if ((*m.truth.ball_m - old_path).norm() >= 0.01) shown.push_back(m.frame.t_capture_s);
+            if ((*m.truth.ball_m - old_path).norm() < 0.01 || ++shown < n) continue;
+            spans.push_back({i, e.t_s + span_s});
+            break;
         }
-        std::sort(shown.begin(), shown.end());
-        if (static_cast<int>(shown.size()) >= n)
-            spans.emplace_back(shown[static_cast<std::size_t>(n - 1)], e.t_s + span_s);
     }
-    return [spans](double t) {
-        return std::any_of(spans.begin(), spans.end(), [t](const auto& s) { return t >= s.first && t < s.second; });
+    return [spans](std::size_t frame, double t) {
+        return std::any_of(spans.begin(), spans.end(),
+                           [&](const Span& s) { return frame >= s.from_frame && t < s.until_s; });
     };
 }
 

@@ -2,6 +2,7 @@
 // Scores the tracker against BallWorld's truth: after every frame, the tracker's
 // estimate at its own latest time against where the ball (or robot) really was then.
 // Raw error: each detection against the truth at its frame's true exposure.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -28,6 +29,8 @@ struct BallScore {
 
 // Which instants count (true time).
 using Window = std::function<bool(double t_s)>;
+// ... and which frames: the estimate after frames[frame] was processed, at t_s.
+using FrameWindow = std::function<bool(std::size_t frame, double t_s)>;
 
 // Steady rolling: the truth rolls at >= 0.1 m/s, at least settle_s after the last event
 // (kick, bounce, start of rolling, placement) and after the start of the run.
@@ -38,17 +41,21 @@ using Window = std::function<bool(double t_s)>;
 // Runs the frames through the tracker and scores the instants in the window.
 [[nodiscard]] BallScore score_ball(tracker::Tracker& tracker, const std::vector<Measurement>& frames,
                                    const BallWorld& world, const Window& window);
+[[nodiscard]] BallScore score_ball(tracker::Tracker& tracker, const std::vector<Measurement>& frames,
+                                   const BallWorld& world, const FrameWindow& window);
 
 // How long after t_s (an event) the velocity error last exceeded threshold_mps, within
 // span_s: from then on the estimate holds.
 [[nodiscard]] double settle_time(tracker::Tracker& tracker, const std::vector<Measurement>& frames,
                                  const BallWorld& world, double t_s, double threshold_mps, double span_s = 0.1);
 
-// From the n-th detection that shows each event of this kind (the ball 1 cm off the path
-// it was on) to span_s after the event: the tracker cannot know of an event before a
-// camera shows it, nor its velocity from one detection.
-[[nodiscard]] Window after_detections(const BallWorld& world, const std::vector<Measurement>& frames,
-                                      BallEventKind kind, int n, double span_s = 0.1);
+// From the frame that brings the n-th detection showing each event of this kind (the
+// ball 1 cm off the path it was on), in the order the frames arrive, to span_s after the
+// event: the tracker cannot know of an event before a camera's frame shows it to it, nor
+// its velocity from one detection. Frames of other cameras with later capture times that
+// arrive before it do not count (the estimate then is the one before the event).
+[[nodiscard]] FrameWindow after_detections(const BallWorld& world, const std::vector<Measurement>& frames,
+                                           BallEventKind kind, int n, double span_s = 0.1);
 
 // The detection of the ball after t_s (1 = the first) after which the estimate is
 // within tolerance_m of the truth; 0 if none of the next 60 does.

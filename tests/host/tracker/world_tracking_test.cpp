@@ -73,6 +73,30 @@ TEST(WorldTracking, KickFromRestSlidesThenRolls) {
     CHECK(settle.back() <= 0.05);
 }
 
+// Measured from the frame that brings a detection showing the kick (no tracker can know
+// of it sooner; from the kick instant the error is the speed times the cameras' wait):
+// within 30 mm from the second such detection on (one cannot tell the speed), the
+// velocity within 0.5 m/s from the third (two detections 4 ms apart know it only to
+// +-1 m/s at 3 mm noise).
+TEST(WorldTracking, KickFromRestOnceTheCamerasShowIt) {
+    for (const double speed : {3.0, 4.5, 6.0}) {
+        for (int phase = 0; phase < 8; ++phase) {  // the kick at 8 instants over a frame period
+            const WorldScene s =
+                kick_scene({0.5, 21 + static_cast<std::uint64_t>(phase), {}}, speed, 0.0, phase / 480.0);
+            auto a = make_tracker(s, false);
+            const auto second =
+                score_ball(a, s.frames, *s.world, after_detections(*s.world, s.frames, BallEventKind::Kick, 2));
+            CHECK(second.pos_m.n > 15);
+            CHECK(second.worst_pos_m.value <= 0.03);
+            auto b = make_tracker(s, false);
+            const auto third =
+                score_ball(b, s.frames, *s.world, after_detections(*s.world, s.frames, BallEventKind::Kick, 3));
+            CHECK(third.pos_m.n > 10);
+            CHECK(third.worst_vel_mps.value <= 0.5);
+        }
+    }
+}
+
 TEST(WorldTracking, BounceOffTheWall) {
     check_bounce(wall_scene({0.35, 7, {}}, 0.0), BallEventKind::WallBounce, 0.5);
     check_bounce(wall_scene({0.7, 8, {}}, 30.0), BallEventKind::WallBounce, 0.5);

@@ -64,6 +64,7 @@ class BallTracker {
         double last_seen_s = 0.0;
         int updates = 0;
         bool shown = true;
+        std::uint64_t kick = 0;  // started by this kick from rest (0: none)
     };
     [[nodiscard]] BallWorldModel world() const;
     void fuse(Track& track, const Eigen::Vector2d& z, double t);
@@ -86,6 +87,8 @@ class BallTracker {
     // Each detection since a kick from rest: the kick's line refitted, a chip looked for.
     void note_kick_detection(const Eigen::Vector2d& z, std::uint32_t camera_id, double t);
     void refit_kick();
+    // A detection of the ball lying still: the kick that follows started there.
+    void note_rest(const Eigen::Vector2d& z, double t);
     void try_chip(double t);
     void land(const Hop& next, double t);
     [[nodiscard]] HopDamping damping() const;
@@ -99,8 +102,11 @@ class BallTracker {
     std::optional<Track> challenger_;
     std::optional<Flight> flight_;
     std::vector<SeenBall> since_kick_;
+    std::vector<SeenBall> rest_seen_;  // the last kRestSpan_s of the ball at rest
     bool resting_ = false;    // this frame's detection was of a ball lying still
     bool from_rest_ = false;  // since_kick_ follows a ball that lay still (not a new ball)
+    std::uint64_t kick_ = 0;  // ... and a jump away from where it lay began this kick (0: none)
+    std::uint64_t kicks_ = 0;
     std::array<std::optional<Eigen::Vector3d>, vision::kMaxCameraId + 1> cameras_;
     double learnt_roll_decel_;
     double learnt_slide_decel_;
