@@ -62,9 +62,9 @@ KickResult kick_row(double decel, double speed, double spin, bool model) {
         const double t_kick = s.world->events().front().t_s;
         for (int w = 0; w < 4; ++w) {
             auto t = make_tracker(s, model);
-            const auto score =
-                w == 0 ? score_ball(t, s.frames, *s.world, after_events(*s.world, BallEventKind::Kick))
-                       : score_ball(t, s.frames, *s.world, after_detections(*s.world, s.frames, BallEventKind::Kick, w));
+            const auto score = w == 0 ? score_ball(t, s.frames, *s.world, after_events(*s.world, BallEventKind::Kick))
+                                      : score_ball(t, s.frames, *s.world,
+                                                   after_detections(*s.world, s.frames, BallEventKind::Kick, w));
             r.pos[w].add(score.worst_pos_m.value);
             r.vel[w].add(score.worst_vel_mps.value);
         }

@@ -200,20 +200,26 @@ void BallTracker::refit_kick() {
     const double sp = config_.meas_sigma_m;
     Eigen::Matrix2d vel_cov;
     double t_fit = 0.0;
-    const auto kick = kicked ? fit_kick(rest_seen_, since_kick_, learnt_slide_decel_, config_.meas_sigma_m,
-                                        kMaxKickSpeed_mps)
-                             : std::nullopt;
-    // Slower than a ball at rest: no kick, the jump was noise (or the ball nudged).
-    if (kick && kick->vel_mps.norm() < kAtRest_mps) kick_ = 0;
-    if (kick && kick_ != 0 && kick->chi2 <= kFitChi2PerDof * std::max(1, kick->dof)) {
+    const auto kick =
+        kicked ? fit_kick(rest_seen_, since_kick_, learnt_slide_decel_, config_.meas_sigma_m, kMaxKickSpeed_mps)
+               : std::nullopt;
+    // One instant cannot tell a push off the dribbler from a shot: the challenger's own prior
+    // (the jump over the time since the ball was last seen lying) stays until a second tells
+    // the speed. (A middle speed guessed there made the false kicks of a ball at a robot's
+    // flat front, inside the circle taken for the robot, cost the tracks after them.)
+    const bool told = kick && kick->instants > 1;
+    // Seen at two instants and slower than a ball at rest: no kick, the jump was noise.
+    if (told && kick->vel_mps.norm() < kAtRest_mps) kick_ = 0;
+    if (told && kick_ != 0 && kick->chi2 <= kFitChi2PerDof * std::max(1, kick->dof)) {
         k.pos_m = kick->pos_m;
         k.vel_mps = kick->vel_mps;
         t_fit = kick->t_s;
-        const Eigen::Vector2d u = kick->vel_mps.norm() > 0.0 ? kick->vel_mps.normalized().eval()
-                                                             : Eigen::Vector2d::UnitX().eval();
+        const Eigen::Vector2d u =
+            kick->vel_mps.norm() > 0.0 ? kick->vel_mps.normalized().eval() : Eigen::Vector2d::UnitX().eval();
         const double along = std::max(kMinSpeedSigma, kick->speed_sigma_mps);
         const double across = std::max(kMinSpeedSigma, kick->cross_sigma_mps);
-        vel_cov = u * u.transpose() * (along * along) + (Eigen::Matrix2d::Identity() - u * u.transpose()) * (across * across);
+        vel_cov =
+            u * u.transpose() * (along * along) + (Eigen::Matrix2d::Identity() - u * u.transpose()) * (across * across);
     } else {
         // No rest to anchor it (or it does not fit one): the line through the detections alone.
         if (span < kRefitMinSpan_s) return;

@@ -74,8 +74,8 @@ std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const 
         trials.push_back(*t);
     }
     if (trials.empty()) return std::nullopt;
-    const auto best = std::min_element(trials.begin(), trials.end(),
-                                       [](const Trial& a, const Trial& b) { return a.chi2 < b.chi2; });
+    const auto best =
+        std::min_element(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.chi2 < b.chi2; });
     const double admissible = best->chi2 + kAdmissibleChi2 * sigma_m * sigma_m;
     double v_lo = std::numeric_limits<double>::infinity();
     double v_hi = 0.0;
@@ -87,13 +87,13 @@ std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const 
     // Two instants after the kick tell its speed: the middle of what is admissible. One does
     // not: the geometric middle, as far off in ratio from the slowest as from the fastest (a
     // push off the dribbler is not taken for a shot, nor a shot for a push, by more than that).
-    const bool one_instant = std::all_of(moved.begin(), moved.end(), [&](const SeenBall& s) {
-        return last.t_s - s.t_s < kSameInstant_s;
-    });
+    const bool one_instant =
+        std::all_of(moved.begin(), moved.end(), [&](const SeenBall& s) { return last.t_s - s.t_s < kSameInstant_s; });
     const double v_mid = one_instant ? std::sqrt(v_lo * v_hi) : 0.5 * (v_lo + v_hi);
     const Trial* pick = nullptr;
     for (const Trial& t : trials) {
-        if (t.chi2 <= admissible && (pick == nullptr || std::abs(t.v0.dot(u) - v_mid) < std::abs(pick->v0.dot(u) - v_mid)))
+        if (t.chi2 <= admissible &&
+            (pick == nullptr || std::abs(t.v0.dot(u) - v_mid) < std::abs(pick->v0.dot(u) - v_mid)))
             pick = &t;
     }
     KickFit f;
@@ -109,6 +109,7 @@ std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const 
     f.cross_sigma_mps = lsq_sigma;
     f.chi2 = pick->chi2 / (sigma_m * sigma_m);
     f.dof = 2 * static_cast<int>(all.size()) - 5;
+    f.instants = one_instant ? 1 : 2;
     return f;
 }
 

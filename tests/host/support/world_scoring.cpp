@@ -84,8 +84,8 @@ int frames_to_find(tracker::Tracker& tracker, const std::vector<Measurement>& fr
     return 0;
 }
 
-FrameWindow after_detections(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,
-                             int n, double span_s) {
+FrameWindow after_detections(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind, int n,
+                             double span_s) {
     struct Span {
         std::size_t from_frame;
         double until_s;

@@ -27,7 +27,8 @@ std::vector<SeenBall> seen(const std::vector<double>& times, double speed, std::
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> noise(0.0, kSigma);
     std::vector<SeenBall> out;
-    for (const double t : times) out.push_back({t, truth(t, speed) + Eigen::Vector2d(noise(rng), noise(rng)), Eigen::Vector3d::Zero()});
+    for (const double t : times)
+        out.push_back({t, truth(t, speed) + Eigen::Vector2d(noise(rng), noise(rng)), Eigen::Vector3d::Zero()});
     return out;
 }
 

@@ -18,6 +18,10 @@
 //
 // The decelerations the filters learn outlive the tracks: the carpet stays the same.
 //
+// A kick from rest (kick_fit.hpp): for its first 40 ms the kick's track is the fit of a
+// kick to the detections of the ball lying (the last 0.1 s) and those since, from any
+// camera by capture time, once they show it at two instants.
+//
 // Chips (ball_flight.hpp): the detections since a kick from rest are kept; once a flight
 // explains them much better than a ball on the floor, the flight is the output, refitted
 // with every detection that fits it, hop after hop (each hop's start predicted from the
@@ -103,9 +107,9 @@ class BallTracker {
     std::optional<Flight> flight_;
     std::vector<SeenBall> since_kick_;
     std::vector<SeenBall> rest_seen_;  // the last kRestSpan_s of the ball at rest
-    bool resting_ = false;    // this frame's detection was of a ball lying still
-    bool from_rest_ = false;  // since_kick_ follows a ball that lay still (not a new ball)
-    std::uint64_t kick_ = 0;  // ... and a jump away from where it lay began this kick (0: none)
+    bool resting_ = false;             // this frame's detection was of a ball lying still
+    bool from_rest_ = false;           // since_kick_ follows a ball that lay still (not a new ball)
+    std::uint64_t kick_ = 0;           // ... and a jump away from where it lay began this kick (0: none)
     std::uint64_t kicks_ = 0;
     std::array<std::optional<Eigen::Vector3d>, vision::kMaxCameraId + 1> cameras_;
     double learnt_roll_decel_;

@@ -31,6 +31,7 @@ struct KickFit {
     double cross_sigma_mps = 0.0;  // across it
     double chi2 = 0.0;             // in units of the detection noise
     int dof = 0;
+    int instants = 0;  // of the moved detections: 1, or 2 for two and more
 };
 
 // rest: detections of the ball lying still (at least 2); moved: the ones since it moved
