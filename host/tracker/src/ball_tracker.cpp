@@ -203,14 +203,11 @@ void BallTracker::refit_kick() {
     const auto kick =
         kicked ? fit_kick(rest_seen_, since_kick_, learnt_slide_decel_, config_.meas_sigma_m, kMaxKickSpeed_mps)
                : std::nullopt;
-    // One instant cannot tell a push off the dribbler from a shot: the challenger's own prior
-    // (the jump over the time since the ball was last seen lying) stays until a second tells
-    // the speed. (A middle speed guessed there made the false kicks of a ball at a robot's
-    // flat front, inside the circle taken for the robot, cost the tracks after them.)
-    const bool told = kick && kick->instants > 1;
-    // Seen at two instants and slower than a ball at rest: no kick, the jump was noise.
-    if (told && kick->vel_mps.norm() < kAtRest_mps) kick_ = 0;
-    if (told && kick_ != 0 && kick->chi2 <= kFitChi2PerDof * std::max(1, kick->dof)) {
+    // Until a second instant tells the speed the challenger keeps its own prior (the jump over
+    // the time since the ball was last seen lying). Slower than a ball at rest: no kick, the
+    // jump was noise.
+    if (kick && kick->vel_mps.norm() < kAtRest_mps) kick_ = 0;
+    if (kick && kick_ != 0 && kick->chi2 <= kFitChi2PerDof * std::max(1, kick->dof)) {
         k.pos_m = kick->pos_m;
         k.vel_mps = kick->vel_mps;
         t_fit = kick->t_s;

@@ -65,6 +65,11 @@ std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const 
     const Eigen::Vector2d along = last.seen_m - rest_mean;
     if (along.norm() < 1e-9) return std::nullopt;
     const Eigen::Vector2d u = along / along.norm();
+    // One instant cannot tell a late fast kick from an early slow one (a push off the dribbler
+    // from a shot): every speed up to the fastest would fit it.
+    const bool one_instant =
+        std::all_of(moved.begin(), moved.end(), [&](const SeenBall& s) { return last.t_s - s.t_s < kSameInstant_s; });
+    if (one_instant) return std::nullopt;
 
     std::vector<Trial> trials;
     const int steps = std::min(kMaxSteps, static_cast<int>((t_first_moved - t_from) / kStep_s));
@@ -84,12 +89,8 @@ std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const 
         v_lo = std::min(v_lo, t.v0.dot(u));
         v_hi = std::max(v_hi, t.v0.dot(u));
     }
-    // Two instants after the kick tell its speed: the middle of what is admissible. One does
-    // not: the geometric middle, as far off in ratio from the slowest as from the fastest (a
-    // push off the dribbler is not taken for a shot, nor a shot for a push, by more than that).
-    const bool one_instant =
-        std::all_of(moved.begin(), moved.end(), [&](const SeenBall& s) { return last.t_s - s.t_s < kSameInstant_s; });
-    const double v_mid = one_instant ? std::sqrt(v_lo * v_hi) : 0.5 * (v_lo + v_hi);
+    // The middle of the admissible speeds: the two sigmas either side of the best fit.
+    const double v_mid = 0.5 * (v_lo + v_hi);
     const Trial* pick = nullptr;
     for (const Trial& t : trials) {
         if (t.chi2 <= admissible &&
@@ -109,7 +110,6 @@ std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const 
     f.cross_sigma_mps = lsq_sigma;
     f.chi2 = pick->chi2 / (sigma_m * sigma_m);
     f.dof = 2 * static_cast<int>(all.size()) - 5;
-    f.instants = one_instant ? 1 : 2;
     return f;
 }
 

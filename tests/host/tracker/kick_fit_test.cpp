@@ -74,21 +74,15 @@ TEST(KickFit, TheRestBeforeTheKickAnchorsIt) {
     CHECK(fit_rms <= 2.0 * sigma);
 }
 
-// One moved detection cannot tell the speed: it is the middle of what the rest before it and
-// the rules' limit admit, with a wide uncertainty, and the position is the detection's.
-TEST(KickFit, OneMovedDetectionGivesTheMiddleOfTheAdmissibleSpeeds) {
+// One instant after the kick (one detection, or cameras exposing together) cannot tell a
+// late fast kick from an early slow one: no fit; a second instant gives it.
+TEST(KickFit, OneInstantIsNoFit) {
     const auto rest = seen(kRestTimes, 3.0, 7);
-    const auto moved = seen({0.1080}, 3.0, 8);
-    const auto f = fit_kick(rest, moved, kDecel, kSigma, 6.5);
+    CHECK_FALSE(fit_kick(rest, seen({0.1080}, 3.0, 8), kDecel, kSigma, 6.5).has_value());
+    CHECK_FALSE(fit_kick(rest, seen({0.1080, 0.1082, 0.1085}, 3.0, 8), kDecel, kSigma, 6.5).has_value());
+    const auto f = fit_kick(rest, seen({0.1080, 0.1245}, 3.0, 8), kDecel, kSigma, 6.5);
     CHECK(f.has_value());
-    const double d = (moved[0].seen_m - kRest).norm();
-    const double slowest = d / (0.1080 - 0.1);
-    const double speed = f->vel_mps.norm();
-    CHECK(speed > slowest + 1.0);
-    CHECK(speed < 6.5);
-    CHECK(f->speed_sigma_mps > 0.8);
-    CHECK((f->pos_m - moved[0].seen_m).norm() < 0.002);
-    CHECK(f->vel_mps.normalized().dot(kDir) > 0.95);
+    CHECK((f->vel_mps - kDir * (3.0 - kDecel * (0.1245 - kKick_s))).norm() < 0.5);
 }
 
 // No kick from rest without the rest, or without a detection of the moving ball; a "rest"

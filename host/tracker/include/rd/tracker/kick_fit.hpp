@@ -6,12 +6,12 @@
 // For a given t_kick this is linear in (p0, v0) per axis; t_kick is searched between the
 // first detection of the ball at rest and the first moved one, so the detections that still
 // showed it lying (from any camera, by capture time) anchor where it started and those that
-// show it moving say when and how fast. One moved detection cannot tell a late fast kick
-// from an early slow one (nor can a detection of the ball at rest that noise put a few mm
-// forward): every kick time whose fit is within two sigmas of the best is admissible (a
-// kick faster than max_speed is not), the estimate is the geometric middle of the speeds
-// they imply (from two instants on, the two sigmas either side of the best: their middle),
-// a quarter of their spread its standard deviation.
+// show it moving say when and how fast. They must show it at two instants at least (one
+// cannot tell a late fast kick from an early slow one, nor a push off the dribbler from a
+// shot). Every kick time whose fit is within two sigmas of the best is admissible (a kick
+// faster than max_speed is not: with a detection of the ball at rest that noise put a few
+// mm forward the best alone can be far off); the estimate is the middle of the speeds they
+// imply, a quarter of their spread its standard deviation.
 #include <Eigen/Core>
 #include <optional>
 #include <span>
@@ -31,11 +31,10 @@ struct KickFit {
     double cross_sigma_mps = 0.0;  // across it
     double chi2 = 0.0;             // in units of the detection noise
     int dof = 0;
-    int instants = 0;  // of the moved detections: 1, or 2 for two and more
 };
 
 // rest: detections of the ball lying still (at least 2); moved: the ones since it moved
-// (at least 1). Nullopt when no kick from rest fits at all.
+// (at two instants at least). Nullopt when no kick from rest fits at all.
 [[nodiscard]] std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const SeenBall> moved,
                                               double decel_mps2, double sigma_m, double max_speed_mps);
 
