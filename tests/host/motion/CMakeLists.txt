@@ -1,4 +1,4 @@
-add_library(rd_motion_testkit STATIC support/reach_reference.cpp support/scenarios.cpp)
+add_library(rd_motion_testkit STATIC support/reach_reference.cpp support/scenarios.cpp support/recorded_solutions.cpp)
 target_include_directories(rd_motion_testkit PUBLIC .)
 target_link_libraries(rd_motion_testkit PUBLIC rd_motion)
 rd_target_defaults(rd_motion_testkit)
@@ -17,9 +17,17 @@ else()
     rd_add_test(intercept-quality COMMAND intercept_quality --scenarios 200 --closed-loop 200 --check)
 endif()
 
+# The solutions recorded before speed work (see support/recorded_solutions.hpp): rewrite
+# tests/data/intercept_solutions.txt with record_intercepts only when they are meant to change.
+add_executable(record_intercepts record_intercepts.cpp)
+target_link_libraries(record_intercepts PRIVATE rd_motion_testkit)
+rd_target_defaults(record_intercepts)
+
 add_executable(motion_tests main.cpp profile_1d_test.cpp trajectory_2d_test.cpp mark_test.cpp intercept_test.cpp
-               route_test.cpp robot_command_test.cpp)
+               intercept_recorded_test.cpp route_test.cpp robot_command_test.cpp)
 target_link_libraries(motion_tests PRIVATE rd_motion_testkit rd_cpputest)
+target_compile_definitions(motion_tests
+    PRIVATE RD_INTERCEPT_SOLUTIONS="${PROJECT_SOURCE_DIR}/tests/data/intercept_solutions.txt")
 rd_target_defaults(motion_tests)
-rd_add_cpputest(motion_tests GROUPS Profile1D Trajectory2D Mark InterceptPaper InterceptBest ReachReference Route
-                RouteClosedLoop RobotCommand)
+rd_add_cpputest(motion_tests GROUPS Profile1D Trajectory2D Mark InterceptPaper InterceptBest InterceptRecorded
+                ReachReference Route RouteClosedLoop RobotCommand)
