@@ -1,6 +1,7 @@
 #include "intercept_best.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -37,6 +38,18 @@ struct Model {
     Eigen::Vector2d ball_dir;
     double frame;
 
+    // The target at T and the best splits of both frames tried for it (the ball's and the
+    // one along the way to the goal), kept for the last few T: the exact plan at the root
+    // that lateness() found would search them again.
+    struct Splits {
+        double T = -1;
+        State2D goal;
+        Trajectory2D::Split in_frame, direct;
+        double direct_frame = 0;
+    };
+    mutable std::array<Splits, 4> recent{};
+    mutable std::size_t next_recent = 0;
+
     // The frame along the way to the goal (the other frame tried besides the ball's).
     [[nodiscard]] double direct_frame(const State2D& goal) const {
         const Eigen::Vector2d d = goal.pos - r.robot.pos;
@@ -44,6 +57,18 @@ struct Model {
     }
     [[nodiscard]] State2D target(double T) const {
         return {meet_point(ball.position(T), r.aim, offset, ball_dir), ball.velocity(T)};
+    }
+    [[nodiscard]] const Splits& splits(double T, const State2D& goal) const {
+        for (const Splits& s : recent) {
+            if (s.T == T) return s;
+        }
+        Splits& s = recent[next_recent++ % recent.size()];
+        s.T = T;
+        s.goal = goal;
+        s.direct_frame = direct_frame(goal);
+        s.in_frame = Trajectory2D::search(r.robot, goal.pos, goal.vel, r.limits, frame);
+        s.direct = Trajectory2D::search(r.robot, goal.pos, goal.vel, r.limits, s.direct_frame);
+        return s;
     }
     [[nodiscard]] Trajectory2D plan_to(const State2D& goal, double scale) const {
         const Limits l{r.limits.v_max_mps * scale, r.limits.accel_mps2 * scale, r.limits.decel_mps2 * scale};
@@ -54,9 +79,8 @@ struct Model {
     [[nodiscard]] double lateness(double T) const {
         const State2D goal = target(T);
         if (goal.vel.norm() > r.limits.v_max_mps) return kInf;
-        return std::min(Trajectory2D::min_duration(r.robot, goal.pos, goal.vel, r.limits, frame),
-                        Trajectory2D::min_duration(r.robot, goal.pos, goal.vel, r.limits, direct_frame(goal))) -
-               T;
+        const Splits& s = splits(T, goal);
+        return std::min(s.in_frame.slower(), s.direct.slower()) - T;
     }
     // A lower bound of lateness(): the 1-D time along the line to R'(T) (a projection of the
     // 2-D problem, so no 2-D plan is faster), at a small part of the cost.
@@ -74,13 +98,12 @@ struct Model {
     [[nodiscard]] bool exact_plan(double T, State2D& goal, Trajectory2D& plan) const {
         goal = target(T);
         if (goal.vel.norm() > r.limits.v_max_mps) return false;
-        const double other = direct_frame(goal);
-        const bool direct_faster = Trajectory2D::min_duration(r.robot, goal.pos, goal.vel, r.limits, other) <
-                                   Trajectory2D::min_duration(r.robot, goal.pos, goal.vel, r.limits, frame);
-        return Trajectory2D::plan_with_duration(r.robot, goal.pos, goal.vel, r.limits, direct_faster ? other : frame, T,
-                                                plan) ||
-               Trajectory2D::plan_with_duration(r.robot, goal.pos, goal.vel, r.limits, direct_faster ? frame : other, T,
-                                                plan);
+        const Splits& s = splits(T, goal);
+        const bool direct_faster = s.direct.slower() < s.in_frame.slower();
+        const auto plan_in = [&](const Trajectory2D::Split& split) {
+            return Trajectory2D::plan_with_duration(r.robot, goal.pos, goal.vel, r.limits, split, T, plan);
+        };
+        return plan_in(direct_faster ? s.direct : s.in_frame) || plan_in(direct_faster ? s.in_frame : s.direct);
     }
 };
 
@@ -123,34 +146,39 @@ InterceptResult finish(const InterceptRequest& r, const Model& m, double T, cons
 }
 
 // The first T in (a, b] at which an exact plan exists, given one at b and none at a (or the
-// robot early at a): bisection on that.
-InterceptResult meet_in(const InterceptRequest& r, const Model& m, double a, double b) {
-    State2D goal;
-    Trajectory2D plan;
+// robot early at a): bisection on that. False when there is none at b after all.
+bool meet_in(const Model& m, double a, double b, double& T, State2D& goal, Trajectory2D& plan) {
+    State2D mid_goal;
+    Trajectory2D mid_plan;
+    bool planned_at_b = false;
     for (int i = 0; i < 50 && b - a > kRootTolerance_s; ++i) {
         const double mid = 0.5 * (a + b);
-        (m.exact_plan(mid, goal, plan) ? b : a) = mid;
+        if (m.exact_plan(mid, mid_goal, mid_plan)) {
+            b = mid;
+            goal = mid_goal;
+            plan = mid_plan;
+            planned_at_b = true;
+        } else {
+            a = mid;
+        }
     }
-    if (!m.exact_plan(b, goal, plan)) {
-        InterceptResult out;
-        out.reason = "no exact plan at the meeting time";
-        return out;
-    }
-    return finish(r, m, b, goal, plan, true, b);
+    T = b;
+    return planned_at_b || m.exact_plan(b, goal, plan);
 }
 
 // From t on, the first T at which the robot can arrive exactly then; the robot may be early
 // at t (a ball faster than the robot that it could wait for), so scan for an exact plan.
-InterceptResult first_exact(const InterceptRequest& r, const Model& m, double t, double t_end) {
-    State2D goal;
-    Trajectory2D plan;
+bool first_exact(const Model& m, double t, double t_end, double& T, State2D& goal, Trajectory2D& plan) {
     for (double prev = t; t <= t_end; prev = t, t += 0.02) {
-        if (m.exact_plan(t, goal, plan))
-            return t == prev ? finish(r, m, t, goal, plan, true, t) : meet_in(r, m, prev, t);
+        if (m.exact_plan(t, goal, plan)) {
+            if (t == prev) {
+                T = t;
+                return true;
+            }
+            return meet_in(m, prev, t, T, goal, plan);
+        }
     }
-    InterceptResult out;
-    out.reason = "no meeting time found";
-    return out;
+    return false;
 }
 
 // No meet before the ball leaves the field: the point of its in-field path that the robot
@@ -222,11 +250,14 @@ InterceptResult intercept_best(const InterceptRequest& r) {
         if (t >= t_end) return best_reachable(r, m, std::min(t_exit, kHorizon_s));
     }
     double g = m.lateness(t);
+    double T = 0;
+    State2D goal;
+    Trajectory2D plan;
     if (g <= 0) {
         if (t == 0) return finish(r, m, 0, m.target(0), m.plan_to(m.target(0), 1.0), true, 0);
-        if (InterceptResult early = first_exact(r, m, t, t_end); early.ok) return early;
+        if (first_exact(m, t, t_end, T, goal, plan)) return finish(r, m, T, goal, plan, true, T);
     }
-    const auto lateness = [&](double T) { return m.lateness(T); };
+    const auto lateness = [&](double at) { return m.lateness(at); };
     while (t < t_end) {
         // Clearly late by the cheap bound: step on without planning.
         const double step = std::isfinite(g) ? std::clamp(0.3 * g, 0.02, 0.2) : 0.1;
@@ -234,17 +265,16 @@ InterceptResult intercept_best(const InterceptRequest& r) {
         const double b = m.lateness_bound(next);
         const double g_next = b > 0.05 && next < t_end ? b : m.lateness(next);
         if (g_next <= 0) {
-            const double T = first_root(lateness, t, g, next, g_next);
-            State2D goal;
-            Trajectory2D plan;
-            if (m.exact_plan(T, goal, plan)) return finish(r, m, T, goal, plan, true, T);
-            if (InterceptResult met = meet_in(r, m, t, next); met.ok) return met;
+            T = first_root(lateness, t, g, next, g_next);
+            if (m.exact_plan(T, goal, plan) || meet_in(m, t, next, T, goal, plan)) {
+                return finish(r, m, T, goal, plan, true, T);
+            }
         }
         t = next, g = g_next;
     }
     if (t_stop <= t_exit && t_stop <= kHorizon_s) {  // the ball stops on the field: meet it at rest
-        const State2D goal = m.target(t_stop);
-        const Trajectory2D plan = m.plan_to(goal, 1.0);
+        goal = m.target(t_stop);
+        plan = m.plan_to(goal, 1.0);
         return finish(r, m, plan.duration(), goal, plan, true, t_stop);
     }
     return best_reachable(r, m, std::min(t_exit, kHorizon_s));

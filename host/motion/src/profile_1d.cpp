@@ -10,13 +10,6 @@ namespace {
 constexpr double kTinyLimit = 1e-9;
 constexpr double kEps = 1e-12;
 
-// The rate of a velocity change that moves the speed away from zero is accel, towards
-// zero decel; a change across zero is two such changes.
-double rate(double from, double to, double accel, double decel) {
-    const bool speeding_up = (to > from) ? (from >= 0) : (from <= 0);
-    return speeding_up ? accel : decel;
-}
-
 struct FamilyPlan {
     bool valid = false;
     double peak = 0;    // velocity at the end of the first ramp
@@ -26,8 +19,10 @@ struct FamilyPlan {
 
 // Profiles whose first ramp goes up (peak >= max(v0, v1)), the second down to v1.
 // Their distance is C + k * peak^2 (both ramps, either sign of the peak) and their time grows
-// with the peak, so the smallest peak that covers d is the fastest of the family.
-FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double accel, double decel) {
+// with the peak, so the smallest peak that covers d is the fastest of the family. Always
+// inlined: min_time(), the planners' innermost call, then computes only the time.
+[[gnu::always_inline]] inline FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double accel,
+                                                      double decel) {
     FamilyPlan plan;
     if (v0 > v_max) {  // brake to v_max first, cruise, then go to v1
         const double base = ramp_distance(v0, v_max, accel, decel) + ramp_distance(v_max, v1, accel, decel);
@@ -60,18 +55,6 @@ FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double acc
 }
 
 }  // namespace
-
-double ramp_time(double a, double b, double accel, double decel) {
-    if ((a < 0 && b > 0) || (a > 0 && b < 0)) return std::abs(a) / decel + std::abs(b) / accel;
-    return std::abs(b - a) / rate(a, b, accel, decel);
-}
-
-double ramp_distance(double a, double b, double accel, double decel) {
-    if ((a < 0 && b > 0) || (a > 0 && b < 0)) {
-        return 0.5 * a * (std::abs(a) / decel) + 0.5 * b * (std::abs(b) / accel);
-    }
-    return 0.5 * (a + b) * std::abs(b - a) / rate(a, b, accel, decel);
-}
 
 double Profile1D::min_time(double x0, double v0, double x1, double v1, double v_max, double accel, double decel) {
     v_max = std::max(v_max, kTinyLimit);
@@ -111,7 +94,7 @@ Profile1D Profile1D::build(double x0, double v0, double peak, double cruise, dou
             profile.push(std::abs(a) / decel, a > 0 ? -decel : decel);
             profile.push(std::abs(b) / accel, b > 0 ? accel : -accel);
         } else if (b != a) {
-            const double r = rate(a, b, accel, decel);
+            const double r = ramp_rate(a, b, accel, decel);
             profile.push(std::abs(b - a) / r, b > a ? r : -r);
         }
     };

@@ -14,18 +14,7 @@ bool at_rest_on_target(double d, double v0, double v1) { return d == 0 && v0 == 
 
 }  // namespace
 
-// The frame, the split angle and the two axes' times of the best split.
-struct Trajectory2D::Split {
-    Eigen::Vector2d along{1, 0};
-    Eigen::Vector2d d{0, 0}, v0{0, 0}, v1{0, 0};  // in the frame
-    double alpha = 0;
-    double first = 0, second = 0;  // times
-    bool first_at_rest = false, second_at_rest = false;
-    [[nodiscard]] double gap() const { return first - second; }
-    // The gap on a log scale, nearer linear in alpha (an axis' time grows like 1/share).
-    [[nodiscard]] double log_gap() const { return std::log((first + 1e-3) / (second + 1e-3)); }
-    [[nodiscard]] double slower() const { return std::max(first, second); }
-};
+double Trajectory2D::Split::log_gap() const { return std::log((first + 1e-3) / (second + 1e-3)); }
 
 Trajectory2D::Split Trajectory2D::search(const State2D& from, const Eigen::Vector2d& to_pos,
                                          const Eigen::Vector2d& to_vel, const Limits& limits, double frame_angle) {
@@ -122,7 +111,10 @@ Trajectory2D Trajectory2D::plan(const State2D& from, const Eigen::Vector2d& to_p
 
 Trajectory2D Trajectory2D::plan_in_frame(const State2D& from, const Eigen::Vector2d& to_pos,
                                          const Eigen::Vector2d& to_vel, const Limits& limits, double frame_angle) {
-    const Split s = search(from, to_pos, to_vel, limits, frame_angle);
+    return plan_split(search(from, to_pos, to_vel, limits, frame_angle), from, limits);
+}
+
+Trajectory2D Trajectory2D::plan_split(const Split& s, const State2D& from, const Limits& limits) {
     const double c = std::cos(s.alpha), sn = std::sin(s.alpha);
     const auto axis = [&](int k, double share) {
         return Profile1D::plan(0, s.v0[k], s.d[k], s.v1[k], limits.v_max_mps * share, limits.accel_mps2 * share,
@@ -149,7 +141,16 @@ Trajectory2D Trajectory2D::plan_in_frame(const State2D& from, const Eigen::Vecto
 
 bool Trajectory2D::plan_with_duration(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
                                       const Limits& limits, double frame_angle, double duration, Trajectory2D& out) {
-    const Trajectory2D fastest = plan_in_frame(from, to_pos, to_vel, limits, frame_angle);
+    return plan_with_duration(from, to_pos, to_vel, limits, search(from, to_pos, to_vel, limits, frame_angle), duration,
+                              out);
+}
+
+bool Trajectory2D::plan_with_duration(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
+                                      const Limits& limits, const Split& split, double duration, Trajectory2D& out) {
+    // The synchronised plan lasts split.slower() (to rounding in its segment sums): when that
+    // is clearly too long, no stretch can help, and planning it would be wasted.
+    if (std::isfinite(split.slower()) && split.slower() > duration + kSyncTolerance_s + 1e-9) return false;
+    const Trajectory2D fastest = plan_split(split, from, limits);
     if (!fastest.synchronized_ || fastest.duration_ > duration + kSyncTolerance_s) return false;
     if (fastest.duration_ >= duration - kSyncTolerance_s) {
         out = fastest;

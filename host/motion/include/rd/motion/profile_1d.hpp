@@ -5,6 +5,7 @@
 // end cannot be met directly the profile overshoots and comes back. At most five
 // constant-acceleration segments (a ramp is split where the velocity crosses zero).
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 namespace rd::motion {
@@ -56,9 +57,24 @@ class Profile1D {
     double duration_ = 0;
 };
 
+// The rate of a velocity change that moves the speed away from zero is accel, towards
+// zero decel; a change across zero is two such changes.
+[[nodiscard]] inline double ramp_rate(double from, double to, double accel, double decel) {
+    const bool speeding_up = (to > from) ? (from >= 0) : (from <= 0);
+    return speeding_up ? accel : decel;
+}
 // Shortest time of a velocity change from a to b (ramping at accel / decel, split at zero).
-[[nodiscard]] double ramp_time(double a, double b, double accel, double decel);
+// Inline, as the next one: the planners' innermost loops call them.
+[[nodiscard]] inline double ramp_time(double a, double b, double accel, double decel) {
+    if ((a < 0 && b > 0) || (a > 0 && b < 0)) return std::abs(a) / decel + std::abs(b) / accel;
+    return std::abs(b - a) / ramp_rate(a, b, accel, decel);
+}
 // Distance covered during that change.
-[[nodiscard]] double ramp_distance(double a, double b, double accel, double decel);
+[[nodiscard]] inline double ramp_distance(double a, double b, double accel, double decel) {
+    if ((a < 0 && b > 0) || (a > 0 && b < 0)) {
+        return 0.5 * a * (std::abs(a) / decel) + 0.5 * b * (std::abs(b) / accel);
+    }
+    return 0.5 * (a + b) * std::abs(b - a) / ramp_rate(a, b, accel, decel);
+}
 
 }  // namespace rd::motion

@@ -5,6 +5,7 @@
 // and |a| <= max(accel, decel) hold for the 2-D vectors, not only per axis; alpha is
 // searched so that the two axes need the same time (the paper's fixed split is alpha = 45°).
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -36,6 +37,26 @@ class Trajectory2D {
     [[nodiscard]] static bool plan_with_duration(const State2D& from, const Eigen::Vector2d& to_pos,
                                                  const Eigen::Vector2d& to_vel, const Limits& limits,
                                                  double frame_angle, double duration, Trajectory2D& out);
+
+    // The best split of the limits in a frame, which the plans above are made from: search it
+    // once to ask for a goal's min_duration() and then plan it (the intercept does, many times).
+    struct Split {
+        Eigen::Vector2d along{1, 0};
+        Eigen::Vector2d d{0, 0}, v0{0, 0}, v1{0, 0};  // in the frame
+        double alpha = 0;
+        double first = 0, second = 0;  // times
+        bool first_at_rest = false, second_at_rest = false;
+        [[nodiscard]] double gap() const { return first - second; }
+        // The gap on a log scale, nearer linear in alpha (an axis' time grows like 1/share).
+        [[nodiscard]] double log_gap() const;
+        [[nodiscard]] double slower() const { return std::max(first, second); }
+    };
+    [[nodiscard]] static Split search(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
+                                      const Limits& limits, double frame_angle);
+    // plan_with_duration() from the split search() gave for the same from, to_pos, to_vel and limits.
+    [[nodiscard]] static bool plan_with_duration(const State2D& from, const Eigen::Vector2d& to_pos,
+                                                 const Eigen::Vector2d& to_vel, const Limits& limits,
+                                                 const Split& split, double duration, Trajectory2D& out);
     // Two given 1-D profiles along unit axis `along` and its left normal, from `origin`.
     [[nodiscard]] static Trajectory2D from_axes(const Eigen::Vector2d& origin, const Eigen::Vector2d& along,
                                                 const Profile1D& first, const Profile1D& second);
@@ -51,9 +72,7 @@ class Trajectory2D {
     [[nodiscard]] const Profile1D& second_axis() const { return second_; }
 
    private:
-    struct Split;
-    static Split search(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
-                        const Limits& limits, double frame_angle);
+    static Trajectory2D plan_split(const Split& s, const State2D& from, const Limits& limits);
     Eigen::Vector2d origin_{0, 0};
     Eigen::Vector2d along_{1, 0};
     Profile1D first_, second_;
