@@ -32,7 +32,9 @@ struct FamilyPlan {
     } else {
         const double m = std::max(v0, v1);
         const double k = 0.5 * (1.0 / accel + 1.0 / decel);
-        const double c = ramp_distance(v0, m, accel, decel) + ramp_distance(m, v1, accel, decel) - k * m * m;
+        // The ramps v0 -> m -> v1 with m one of the ends: the ramp v0 -> v1 (one ramp fewer to
+        // work out; a zero's sign, the only difference, goes no further than the sqrt below).
+        const double c = ramp_distance(v0, v1, accel, decel) - k * m * m;
         const double square = (d - c) / k;
         if (square < -kEps * (1 + m * m)) return plan;
         const double r = std::sqrt(std::max(0.0, square));
