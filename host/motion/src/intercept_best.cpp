@@ -17,18 +17,18 @@ constexpr double kHorizon_s = 60;          // meets later than this are not look
 // Time at which the ball (on its straight path) first leaves the field; infinite if it
 // stops inside; 0 if it is outside already.
 double exit_time(const BallRoll& ball, const FieldShape& field) {
-    if (!field.inside_field(ball.pos)) return 0;
+    if (!field.inside_field(ball.pos())) return 0;
     const double speed = ball.speed();
     if (speed == 0) return kInf;
-    const Eigen::Vector2d dir = ball.vel / speed;
+    const Eigen::Vector2d dir = ball.vel() / speed;
     double s = kInf;  // distance along dir to the field line
     const double hx = 0.5 * field.length_m, hy = 0.5 * field.width_m;
-    if (dir.x() != 0) s = std::min(s, ((dir.x() > 0 ? hx : -hx) - ball.pos.x()) / dir.x());
-    if (dir.y() != 0) s = std::min(s, ((dir.y() > 0 ? hy : -hy) - ball.pos.y()) / dir.y());
-    if (ball.decel_mps2 <= 0) return s / speed;
-    const double disc = speed * speed - 2 * ball.decel_mps2 * s;
+    if (dir.x() != 0) s = std::min(s, ((dir.x() > 0 ? hx : -hx) - ball.pos().x()) / dir.x());
+    if (dir.y() != 0) s = std::min(s, ((dir.y() > 0 ? hy : -hy) - ball.pos().y()) / dir.y());
+    if (ball.decel_mps2() <= 0) return s / speed;
+    const double disc = speed * speed - 2 * ball.decel_mps2() * s;
     if (disc < 0) return kInf;
-    return (speed - std::sqrt(disc)) / ball.decel_mps2;
+    return (speed - std::sqrt(disc)) / ball.decel_mps2();
 }
 
 struct Model {
