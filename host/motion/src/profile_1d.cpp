@@ -17,12 +17,23 @@ struct FamilyPlan {
     double time = std::numeric_limits<double>::infinity();
 };
 
+// What both families (the one below and its mirror image) work with: k of the distance
+// formula and the distance of the ramp v0 -> v1 (the mirror's is its negative, exactly).
+struct FamilyTerms {
+    double k = 0;
+    double ramp = 0;
+};
+
+FamilyTerms family_terms(double v0, double v1, double accel, double decel) {
+    return {0.5 * (1.0 / accel + 1.0 / decel), ramp_distance(v0, v1, accel, decel)};
+}
+
 // Profiles whose first ramp goes up (peak >= max(v0, v1)), the second down to v1.
 // Their distance is C + k * peak^2 (both ramps, either sign of the peak) and their time grows
 // with the peak, so the smallest peak that covers d is the fastest of the family. Always
 // inlined: min_time(), the planners' innermost call, then computes only the time.
 [[gnu::always_inline]] inline FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double accel,
-                                                      double decel) {
+                                                      double decel, const FamilyTerms& terms) {
     FamilyPlan plan;
     if (v0 > v_max) {  // brake to v_max first, cruise, then go to v1
         const double base = ramp_distance(v0, v_max, accel, decel) + ramp_distance(v_max, v1, accel, decel);
@@ -31,10 +42,10 @@ struct FamilyPlan {
         plan.cruise = std::max(0.0, (d - base) / v_max);
     } else {
         const double m = std::max(v0, v1);
-        const double k = 0.5 * (1.0 / accel + 1.0 / decel);
-        // The ramps v0 -> m -> v1 with m one of the ends: the ramp v0 -> v1 (one ramp fewer to
-        // work out; a zero's sign, the only difference, goes no further than the sqrt below).
-        const double c = ramp_distance(v0, v1, accel, decel) - k * m * m;
+        const double k = terms.k;
+        // The ramps v0 -> m -> v1 with m one of the ends: the ramp v0 -> v1 (a zero's sign,
+        // the only difference, goes no further than the sqrt below).
+        const double c = terms.ramp - k * m * m;
         const double square = (d - c) / k;
         if (square < -kEps * (1 + m * m)) return plan;
         const double r = std::sqrt(std::max(0.0, square));
@@ -64,8 +75,9 @@ double Profile1D::min_time(double x0, double v0, double x1, double v1, double v_
     decel = std::max(decel, kTinyLimit);
     v1 = std::clamp(v1, -v_max, v_max);
     const double d = x1 - x0;
-    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel);
-    const FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel);
+    const FamilyTerms terms = family_terms(v0, v1, accel, decel);
+    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel, terms);
+    const FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel, {terms.k, -terms.ramp});
     return std::min(up.time, down.time);
 }
 
@@ -76,8 +88,9 @@ Profile1D Profile1D::plan(double x0, double v0, double x1, double v1, double v_m
     v1 = std::clamp(v1, -v_max, v_max);
     const double d = x1 - x0;
 
-    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel);
-    FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel);  // the mirror image
+    const FamilyTerms terms = family_terms(v0, v1, accel, decel);
+    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel, terms);
+    FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel, {terms.k, -terms.ramp});  // the mirror image
     down.peak = -down.peak;
     const FamilyPlan& best = (up.valid && (!down.valid || up.time <= down.time)) ? up : down;
 
