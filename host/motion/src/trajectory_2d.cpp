@@ -147,9 +147,10 @@ bool Trajectory2D::plan_with_duration(const State2D& from, const Eigen::Vector2d
 
 bool Trajectory2D::plan_with_duration(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
                                       const Limits& limits, const Split& split, double duration, Trajectory2D& out) {
-    // The synchronised plan lasts split.slower() (to rounding in its segment sums): when that
-    // is clearly too long, no stretch can help, and planning it would be wasted.
-    if (std::isfinite(split.slower()) && split.slower() > duration + kSyncTolerance_s + 1e-9) return false;
+    // The synchronised plan lasts split.slower() (to rounding in its segment sums, relative):
+    // when that is clearly too long, no stretch can help, and planning it would be wasted.
+    const double slower = split.slower();
+    if (std::isfinite(slower) && slower > duration + kSyncTolerance_s + 1e-9 * (1 + slower)) return false;
     const Trajectory2D fastest = plan_split(split, from, limits);
     if (!fastest.synchronized_ || fastest.duration_ > duration + kSyncTolerance_s) return false;
     if (fastest.duration_ >= duration - kSyncTolerance_s) {
