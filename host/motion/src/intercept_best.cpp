@@ -66,8 +66,9 @@ struct Model {
         s.T = T;
         s.goal = goal;
         s.direct_frame = direct_frame(goal);
-        s.in_frame = Trajectory2D::search(r.robot, goal.pos, goal.vel, r.limits, frame);
-        s.direct = Trajectory2D::search(r.robot, goal.pos, goal.vel, r.limits, s.direct_frame);
+        const auto both = Trajectory2D::search_both(r.robot, goal.pos, goal.vel, r.limits, frame, s.direct_frame);
+        s.in_frame = both[0];
+        s.direct = both[1];
         return s;
     }
     [[nodiscard]] Trajectory2D plan_to(const State2D& goal, double scale) const {

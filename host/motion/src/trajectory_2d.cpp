@@ -16,87 +16,145 @@ bool at_rest_on_target(double d, double v0, double v1) { return d == 0 && v0 == 
 
 double Trajectory2D::Split::log_gap() const { return std::log((first + 1e-3) / (second + 1e-3)); }
 
-Trajectory2D::Split Trajectory2D::search(const State2D& from, const Eigen::Vector2d& to_pos,
-                                         const Eigen::Vector2d& to_vel, const Limits& limits, double frame_angle) {
-    const double v_max = std::max(limits.v_max_mps, 1e-9);
-    Eigen::Vector2d v1w = to_vel;
-    if (v1w.norm() > v_max) v1w *= v_max / v1w.norm();
-    // The start and end velocities must fit each axis' share of v_max, or |v| would pass
-    // v_max while one axis brakes to its share and the other speeds up. When they do not fit
-    // this frame they fit the one along the bisector of their directions.
-    const bool start_fits = from.vel.norm() <= v_max;
-    const auto box = [&](double angle) {
-        const Eigen::Vector2d e(std::cos(angle), std::sin(angle)), n(-e.y(), e.x());
-        const double bx = std::max(std::abs(v1w.dot(e)), start_fits ? std::abs(from.vel.dot(e)) : 0.0);
-        const double by = std::max(std::abs(v1w.dot(n)), start_fits ? std::abs(from.vel.dot(n)) : 0.0);
-        return Eigen::Vector2d(bx, by);
-    };
-    if (box(frame_angle).norm() > v_max && from.vel.norm() > 0 && v1w.norm() > 0) {
-        const Eigen::Vector2d bisector = from.vel.normalized() + v1w.normalized();
-        frame_angle =
-            bisector.norm() > 1e-9 ? std::atan2(bisector.y(), bisector.x()) : std::atan2(from.vel.x(), -from.vel.y());
+// search() one split at a time (a state machine), so that two searches can run side by
+// side: each step ends in long divisions and square roots that the other's can overlap.
+class Trajectory2D::SplitSearch {
+   public:
+    SplitSearch(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel, const Limits& limits,
+                double frame_angle)
+        : limits_(limits) {
+        const double v_max = std::max(limits.v_max_mps, 1e-9);
+        Eigen::Vector2d v1w = to_vel;
+        if (v1w.norm() > v_max) v1w *= v_max / v1w.norm();
+        // The start and end velocities must fit each axis' share of v_max, or |v| would pass
+        // v_max while one axis brakes to its share and the other speeds up. When they do not
+        // fit this frame they fit the one along the bisector of their directions.
+        const bool start_fits = from.vel.norm() <= v_max;
+        const auto box = [&](double angle) {
+            const Eigen::Vector2d e(std::cos(angle), std::sin(angle)), n(-e.y(), e.x());
+            const double bx = std::max(std::abs(v1w.dot(e)), start_fits ? std::abs(from.vel.dot(e)) : 0.0);
+            const double by = std::max(std::abs(v1w.dot(n)), start_fits ? std::abs(from.vel.dot(n)) : 0.0);
+            return Eigen::Vector2d(bx, by);
+        };
+        if (box(frame_angle).norm() > v_max && from.vel.norm() > 0 && v1w.norm() > 0) {
+            const Eigen::Vector2d bisector = from.vel.normalized() + v1w.normalized();
+            frame_angle = bisector.norm() > 1e-9 ? std::atan2(bisector.y(), bisector.x())
+                                                 : std::atan2(from.vel.x(), -from.vel.y());
+        }
+        s_.along = {std::cos(frame_angle), std::sin(frame_angle)};
+        const Eigen::Vector2d left(-s_.along.y(), s_.along.x());
+        const auto local = [&](const Eigen::Vector2d& w) { return Eigen::Vector2d(w.dot(s_.along), w.dot(left)); };
+        s_.d = local(to_pos - from.pos);
+        s_.v0 = local(from.vel);
+        s_.v1 = local(v1w);
+        s_.first_at_rest = at_rest_on_target(s_.d.x(), s_.v0.x(), s_.v1.x());
+        s_.second_at_rest = at_rest_on_target(s_.d.y(), s_.v0.y(), s_.v1.y());
+
+        const Eigen::Vector2d need = box(frame_angle);
+        lo_ = std::asin(std::min(1.0, need.y() / v_max));
+        hi_ = std::acos(std::min(1.0, need.x() / v_max));
+        if (lo_ > hi_) lo_ = hi_ = 0.5 * (lo_ + hi_);
+        if (s_.second_at_rest) lo_ = hi_ = 0;
+        if (s_.first_at_rest) lo_ = hi_ = std::numbers::pi / 2;
+        // Rest to rest, equal times need tan(alpha) = |d_y| / |d_x| (triangles and
+        // trapezoids alike): the first guess, and the bracket from there.
+        guess_ = std::clamp(std::atan2(std::abs(s_.d.y()), std::abs(s_.d.x())), lo_, hi_);
     }
-    Split s;
-    s.along = {std::cos(frame_angle), std::sin(frame_angle)};
-    const Eigen::Vector2d left(-s.along.y(), s.along.x());
-    const auto local = [&](const Eigen::Vector2d& w) { return Eigen::Vector2d(w.dot(s.along), w.dot(left)); };
-    s.d = local(to_pos - from.pos);
-    s.v0 = local(from.vel);
-    s.v1 = local(v1w);
-    s.first_at_rest = at_rest_on_target(s.d.x(), s.v0.x(), s.v1.x());
-    s.second_at_rest = at_rest_on_target(s.d.y(), s.v0.y(), s.v1.y());
 
-    const Eigen::Vector2d need = box(frame_angle);
-    double lo = std::asin(std::min(1.0, need.y() / v_max));
-    double hi = std::acos(std::min(1.0, need.x() / v_max));
-    if (lo > hi) lo = hi = 0.5 * (lo + hi);
-    if (s.second_at_rest) lo = hi = 0;
-    if (s.first_at_rest) lo = hi = std::numbers::pi / 2;
+    [[nodiscard]] bool done() const { return phase_ == Phase::Done; }
+    [[nodiscard]] const Split& result() const { return s_; }
 
-    const auto times = [&](double alpha, Split& out) {
-        const double c = std::cos(alpha), sn = std::sin(alpha);
-        out.alpha = alpha;
-        out.first = Profile1D::min_time(0, s.v0.x(), s.d.x(), s.v1.x(), limits.v_max_mps * c, limits.accel_mps2 * c,
-                                        limits.decel_mps2 * c);
-        out.second = Profile1D::min_time(0, s.v0.y(), s.d.y(), s.v1.y(), limits.v_max_mps * sn, limits.accel_mps2 * sn,
-                                         limits.decel_mps2 * sn);
-    };
     // The first axis gets slower as alpha grows, the second faster: regula falsi (Illinois)
     // on the time gap, bisecting when it stalls. A 1-D time can jump (a tighter limit that
     // forces an overshoot), so the gap may change sign without passing zero: keep the split
     // whose slower axis is fastest, and let the caller stretch the other axis to it.
-    // Rest to rest, equal times need tan(alpha) = |d_y| / |d_x| (triangles and trapezoids
-    // alike): the first guess, and the bracket from there.
-    const double guess = std::clamp(std::atan2(std::abs(s.d.y()), std::abs(s.d.x())), lo, hi);
-    times(guess, s);
-    if (lo < hi && std::abs(s.gap()) > kSyncTolerance_s) {
-        Split m = s;
-        double alo = guess, glo = s.log_gap(), ahi = guess, ghi = s.log_gap();
-        const double end = s.gap() < 0 ? hi : lo;
-        times(end, m);
-        if (m.slower() < s.slower()) s = m;
-        (end == hi ? ahi : alo) = end;
-        (end == hi ? ghi : glo) = m.log_gap();
-        int side = 0;
-        for (int i = 0; i < kMaxIterations && glo < 0 && ghi > 0 && ahi - alo > 1e-10; ++i) {
-            double alpha = (alo * ghi - ahi * glo) / (ghi - glo);
-            if (!(alpha > alo && alpha < ahi) || i % 8 == 7) alpha = 0.5 * (alo + ahi);
-            times(alpha, m);
-            if (m.slower() < s.slower()) s = m;
-            if (std::abs(m.gap()) <= kSyncTolerance_s) break;
-            const double g = m.log_gap();
-            if (g < 0) {
-                alo = alpha, glo = g;
-                if (side == -1) ghi *= 0.5;
-                side = -1;
-            } else {
-                ahi = alpha, ghi = g;
-                if (side == 1) glo *= 0.5;
-                side = 1;
+    void step() {
+        switch (phase_) {
+            case Phase::Guess:
+                times(guess_, s_);
+                if (lo_ < hi_ && std::abs(s_.gap()) > kSyncTolerance_s) {
+                    m_ = s_;
+                    alo_ = guess_, glo_ = s_.log_gap(), ahi_ = guess_, ghi_ = s_.log_gap();
+                    end_ = s_.gap() < 0 ? hi_ : lo_;
+                    phase_ = Phase::End;
+                } else {
+                    phase_ = Phase::Done;
+                }
+                return;
+            case Phase::End:
+                times(end_, m_);
+                if (m_.slower() < s_.slower()) s_ = m_;
+                (end_ == hi_ ? ahi_ : alo_) = end_;
+                (end_ == hi_ ? ghi_ : glo_) = m_.log_gap();
+                phase_ = Phase::Bracket;
+                stop_unless_bracketed();
+                return;
+            case Phase::Bracket: {
+                double alpha = (alo_ * ghi_ - ahi_ * glo_) / (ghi_ - glo_);
+                if (!(alpha > alo_ && alpha < ahi_) || iteration_ % 8 == 7) alpha = 0.5 * (alo_ + ahi_);
+                times(alpha, m_);
+                if (m_.slower() < s_.slower()) s_ = m_;
+                if (std::abs(m_.gap()) <= kSyncTolerance_s) {
+                    phase_ = Phase::Done;
+                    return;
+                }
+                const double g = m_.log_gap();
+                if (g < 0) {
+                    alo_ = alpha, glo_ = g;
+                    if (side_ == -1) ghi_ *= 0.5;
+                    side_ = -1;
+                } else {
+                    ahi_ = alpha, ghi_ = g;
+                    if (side_ == 1) glo_ *= 0.5;
+                    side_ = 1;
+                }
+                ++iteration_;
+                stop_unless_bracketed();
+                return;
             }
+            case Phase::Done: return;
         }
     }
-    return s;
+
+   private:
+    enum class Phase { Guess, End, Bracket, Done };
+
+    void times(double alpha, Split& out) const {
+        const double c = std::cos(alpha), sn = std::sin(alpha);
+        out.alpha = alpha;
+        out.first = Profile1D::min_time(0, s_.v0.x(), s_.d.x(), s_.v1.x(), limits_.v_max_mps * c,
+                                        limits_.accel_mps2 * c, limits_.decel_mps2 * c);
+        out.second = Profile1D::min_time(0, s_.v0.y(), s_.d.y(), s_.v1.y(), limits_.v_max_mps * sn,
+                                         limits_.accel_mps2 * sn, limits_.decel_mps2 * sn);
+    }
+    void stop_unless_bracketed() {
+        if (!(iteration_ < kMaxIterations && glo_ < 0 && ghi_ > 0 && ahi_ - alo_ > 1e-10)) phase_ = Phase::Done;
+    }
+
+    const Limits& limits_;
+    Split s_, m_;
+    double lo_ = 0, hi_ = 0, guess_ = 0, end_ = 0;
+    double alo_ = 0, glo_ = 0, ahi_ = 0, ghi_ = 0;
+    int side_ = 0, iteration_ = 0;
+    Phase phase_ = Phase::Guess;
+};
+
+Trajectory2D::Split Trajectory2D::search(const State2D& from, const Eigen::Vector2d& to_pos,
+                                         const Eigen::Vector2d& to_vel, const Limits& limits, double frame_angle) {
+    SplitSearch search(from, to_pos, to_vel, limits, frame_angle);
+    while (!search.done()) search.step();
+    return search.result();
+}
+
+std::array<Trajectory2D::Split, 2> Trajectory2D::search_both(const State2D& from, const Eigen::Vector2d& to_pos,
+                                                             const Eigen::Vector2d& to_vel, const Limits& limits,
+                                                             double frame_a, double frame_b) {
+    SplitSearch a(from, to_pos, to_vel, limits, frame_a), b(from, to_pos, to_vel, limits, frame_b);
+    while (!a.done() || !b.done()) {
+        a.step();
+        b.step();
+    }
+    return {a.result(), b.result()};
 }
 
 double Trajectory2D::min_duration(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,

@@ -53,6 +53,10 @@ class Trajectory2D {
     };
     [[nodiscard]] static Split search(const State2D& from, const Eigen::Vector2d& to_pos, const Eigen::Vector2d& to_vel,
                                       const Limits& limits, double frame_angle);
+    // search() in two frames, side by side (faster than one after the other; the same splits).
+    [[nodiscard]] static std::array<Split, 2> search_both(const State2D& from, const Eigen::Vector2d& to_pos,
+                                                          const Eigen::Vector2d& to_vel, const Limits& limits,
+                                                          double frame_a, double frame_b);
     // plan_with_duration() from the split search() gave for the same from, to_pos, to_vel and limits.
     [[nodiscard]] static bool plan_with_duration(const State2D& from, const Eigen::Vector2d& to_pos,
                                                  const Eigen::Vector2d& to_vel, const Limits& limits,
@@ -72,6 +76,7 @@ class Trajectory2D {
     [[nodiscard]] const Profile1D& second_axis() const { return second_; }
 
    private:
+    class SplitSearch;
     static Trajectory2D plan_split(const Split& s, const State2D& from, const Limits& limits);
     Eigen::Vector2d origin_{0, 0};
     Eigen::Vector2d along_{1, 0};
