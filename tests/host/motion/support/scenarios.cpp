@@ -25,7 +25,13 @@ InterceptRequest random_scenario(Random& random, Method method) {
     r.ball_decel_mps2 = 0.4;
     r.offset_m = 0.09;
     r.aim = {4.5, 0.0};
-    const auto point = [&] { return Eigen::Vector2d(random.uniform(-4.5, 4.5), random.uniform(-3.0, 3.0)); };
+    // One draw a statement: a call's arguments are drawn in the compiler's order (GCC the last
+    // first, clang the first), and the scenarios must be the same with both (GCC's kept).
+    const auto point = [&] {
+        const double y = random.uniform(-3.0, 3.0);
+        const double x = random.uniform(-4.5, 4.5);
+        return Eigen::Vector2d(x, y);
+    };
     const auto vector = [&](double lo, double hi) {
         const double a = random.uniform(-std::numbers::pi, std::numbers::pi), s = random.uniform(lo, hi);
         return Eigen::Vector2d(s * std::cos(a), s * std::sin(a));
