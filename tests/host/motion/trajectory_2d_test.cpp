@@ -93,6 +93,48 @@ TEST(Trajectory2D, PlanWithDurationTakesExactlyThatLong) {
     CHECK_FALSE(Trajectory2D::plan_with_duration(from, {1, 1}, {0.3, 0.3}, {2, 3, 3}, 0, 0.5, t));
 }
 
+// The intercept searches a goal's splits once (two frames side by side) and plans from them:
+// the same splits, times and plans as asking by frame angle, and the fastest plan right at
+// its time.
+TEST(Trajectory2D, SearchedSplitsPlanAsTheirFrames) {
+    rd::motion::testing::Random random(4);
+    const Limits l{2, 3, 3};
+    for (int i = 0; i < 2000; ++i) {
+        const State2D from{{random.uniform(-4, 4), random.uniform(-3, 3)},
+                           {random.uniform(-2.2, 2.2), random.uniform(-2.2, 2.2)}};
+        const Eigen::Vector2d to(random.uniform(-4, 4), random.uniform(-3, 3));
+        const Eigen::Vector2d to_vel(random.uniform(-1.5, 1.5), random.uniform(-1.5, 1.5));
+        const double frame_a = random.uniform(-3.2, 3.2), frame_b = random.uniform(-3.2, 3.2);
+        const auto both = Trajectory2D::search_both(from, to, to_vel, l, frame_a, frame_b);
+        for (int k = 0; k < 2; ++k) {
+            const double frame = k == 0 ? frame_a : frame_b;
+            const Trajectory2D::Split alone = Trajectory2D::search(from, to, to_vel, l, frame);
+            CHECK_EQUAL(alone.alpha, both[k].alpha);
+            CHECK_EQUAL(alone.first, both[k].first);
+            CHECK_EQUAL(alone.second, both[k].second);
+            CHECK_EQUAL(Trajectory2D::min_duration(from, to, to_vel, l, frame), alone.slower());
+            // Within a microsecond of the fastest time the plan is the fastest one (a plan
+            // skipped as too slow would fail here).
+            const Trajectory2D fastest = Trajectory2D::plan_in_frame(from, to, to_vel, l, frame);
+            for (const double extra : {-0.9e-6, 0.0, 0.9e-6}) {
+                Trajectory2D near;
+                CHECK_EQUAL(fastest.synchronized(), Trajectory2D::plan_with_duration(from, to, to_vel, l, alone,
+                                                                                     fastest.duration() + extra, near));
+                if (fastest.synchronized()) CHECK_EQUAL(fastest.duration(), near.duration());
+            }
+            for (const double extra : {-1e-3, -1.5e-6, -0.5e-6, 0.0, 0.5e-6, 0.4}) {
+                const double duration = alone.slower() + extra;
+                Trajectory2D by_frame, by_split;
+                const bool ok = Trajectory2D::plan_with_duration(from, to, to_vel, l, frame, duration, by_frame);
+                CHECK_EQUAL(ok, Trajectory2D::plan_with_duration(from, to, to_vel, l, alone, duration, by_split));
+                if (!ok) continue;
+                CHECK_EQUAL(by_frame.duration(), by_split.duration());
+                CHECK(by_frame.at(0.5 * duration).pos == by_split.at(0.5 * duration).pos);
+            }
+        }
+    }
+}
+
 TEST(Trajectory2D, SampleEveryEndsExactlyAtT) {
     const Trajectory2D t = Trajectory2D::plan({{0, 0}, {0, 0}}, {1, 0}, {0, 0}, {2, 3, 3});
     const auto samples = rd::motion::sample_every(t, t.duration(), 0.1);
