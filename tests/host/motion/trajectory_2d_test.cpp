@@ -106,7 +106,7 @@ TEST(Trajectory2D, SearchedSplitsPlanAsTheirFrames) {
         const Eigen::Vector2d to_vel(random.uniform(-1.5, 1.5), random.uniform(-1.5, 1.5));
         const double frame_a = random.uniform(-3.2, 3.2), frame_b = random.uniform(-3.2, 3.2);
         const auto both = Trajectory2D::search_both(from, to, to_vel, l, frame_a, frame_b);
-        for (int k = 0; k < 2; ++k) {
+        for (std::size_t k = 0; k < both.size(); ++k) {
             const double frame = k == 0 ? frame_a : frame_b;
             const Trajectory2D::Split alone = Trajectory2D::search(from, to, to_vel, l, frame);
             CHECK_EQUAL(alone.alpha, both[k].alpha);
