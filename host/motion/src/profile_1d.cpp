@@ -10,13 +10,6 @@ namespace {
 constexpr double kTinyLimit = 1e-9;
 constexpr double kEps = 1e-12;
 
-// The rate of a velocity change that moves the speed away from zero is accel, towards
-// zero decel; a change across zero is two such changes.
-double rate(double from, double to, double accel, double decel) {
-    const bool speeding_up = (to > from) ? (from >= 0) : (from <= 0);
-    return speeding_up ? accel : decel;
-}
-
 struct FamilyPlan {
     bool valid = false;
     double peak = 0;    // velocity at the end of the first ramp
@@ -24,10 +17,23 @@ struct FamilyPlan {
     double time = std::numeric_limits<double>::infinity();
 };
 
+// What both families (the one below and its mirror image) work with: k of the distance
+// formula and the distance of the ramp v0 -> v1 (the mirror's is its negative, exactly).
+struct FamilyTerms {
+    double k = 0;
+    double ramp = 0;
+};
+
+FamilyTerms family_terms(double v0, double v1, double accel, double decel) {
+    return {0.5 * (1.0 / accel + 1.0 / decel), ramp_distance(v0, v1, accel, decel)};
+}
+
 // Profiles whose first ramp goes up (peak >= max(v0, v1)), the second down to v1.
 // Their distance is C + k * peak^2 (both ramps, either sign of the peak) and their time grows
-// with the peak, so the smallest peak that covers d is the fastest of the family.
-FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double accel, double decel) {
+// with the peak, so the smallest peak that covers d is the fastest of the family. Always
+// inlined: min_time(), the planners' innermost call, then computes only the time.
+[[gnu::always_inline]] inline FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double accel,
+                                                      double decel, const FamilyTerms& terms) {
     FamilyPlan plan;
     if (v0 > v_max) {  // brake to v_max first, cruise, then go to v1
         const double base = ramp_distance(v0, v_max, accel, decel) + ramp_distance(v_max, v1, accel, decel);
@@ -36,8 +42,10 @@ FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double acc
         plan.cruise = std::max(0.0, (d - base) / v_max);
     } else {
         const double m = std::max(v0, v1);
-        const double k = 0.5 * (1.0 / accel + 1.0 / decel);
-        const double c = ramp_distance(v0, m, accel, decel) + ramp_distance(m, v1, accel, decel) - k * m * m;
+        const double k = terms.k;
+        // The ramps v0 -> m -> v1 with m one of the ends: the ramp v0 -> v1 (a zero's sign,
+        // the only difference, goes no further than the sqrt below).
+        const double c = terms.ramp - k * m * m;
         const double square = (d - c) / k;
         if (square < -kEps * (1 + m * m)) return plan;
         const double r = std::sqrt(std::max(0.0, square));
@@ -61,26 +69,15 @@ FamilyPlan plan_peak_up(double v0, double v1, double d, double v_max, double acc
 
 }  // namespace
 
-double ramp_time(double a, double b, double accel, double decel) {
-    if ((a < 0 && b > 0) || (a > 0 && b < 0)) return std::abs(a) / decel + std::abs(b) / accel;
-    return std::abs(b - a) / rate(a, b, accel, decel);
-}
-
-double ramp_distance(double a, double b, double accel, double decel) {
-    if ((a < 0 && b > 0) || (a > 0 && b < 0)) {
-        return 0.5 * a * (std::abs(a) / decel) + 0.5 * b * (std::abs(b) / accel);
-    }
-    return 0.5 * (a + b) * std::abs(b - a) / rate(a, b, accel, decel);
-}
-
 double Profile1D::min_time(double x0, double v0, double x1, double v1, double v_max, double accel, double decel) {
     v_max = std::max(v_max, kTinyLimit);
     accel = std::max(accel, kTinyLimit);
     decel = std::max(decel, kTinyLimit);
     v1 = std::clamp(v1, -v_max, v_max);
     const double d = x1 - x0;
-    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel);
-    const FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel);
+    const FamilyTerms terms = family_terms(v0, v1, accel, decel);
+    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel, terms);
+    const FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel, {terms.k, -terms.ramp});
     return std::min(up.time, down.time);
 }
 
@@ -91,8 +88,9 @@ Profile1D Profile1D::plan(double x0, double v0, double x1, double v1, double v_m
     v1 = std::clamp(v1, -v_max, v_max);
     const double d = x1 - x0;
 
-    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel);
-    FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel);  // the mirror image
+    const FamilyTerms terms = family_terms(v0, v1, accel, decel);
+    const FamilyPlan up = plan_peak_up(v0, v1, d, v_max, accel, decel, terms);
+    FamilyPlan down = plan_peak_up(-v0, -v1, -d, v_max, accel, decel, {terms.k, -terms.ramp});  // the mirror image
     down.peak = -down.peak;
     const FamilyPlan& best = (up.valid && (!down.valid || up.time <= down.time)) ? up : down;
 
@@ -111,7 +109,7 @@ Profile1D Profile1D::build(double x0, double v0, double peak, double cruise, dou
             profile.push(std::abs(a) / decel, a > 0 ? -decel : decel);
             profile.push(std::abs(b) / accel, b > 0 ? accel : -accel);
         } else if (b != a) {
-            const double r = rate(a, b, accel, decel);
+            const double r = ramp_rate(a, b, accel, decel);
             profile.push(std::abs(b - a) / r, b > a ? r : -r);
         }
     };
