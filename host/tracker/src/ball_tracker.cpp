@@ -214,8 +214,11 @@ void BallTracker::try_chip(double t) {
     const auto ground = fit_ground(since_kick_, learnt_slide_decel_, config_.meas_sigma_m);
     if (!fit || !ground) return;
     const Hop& h = fit->hop;
-    // Rising fast, from near the floor, and much better than any ball on the floor.
-    const bool plausible = h.vel_mps.z() >= config_.chip_min_vz_mps && h.pos_m.z() > -0.05 && h.pos_m.z() < 0.25 &&
+    // Rising fast, from near the floor, no faster than any kicked ball, and much better than
+    // any ball on the floor. (A ball pushed along by a turning robot fits a steep, absurdly
+    // fast hop seen in perspective better than a kick along the floor.)
+    const bool plausible = h.vel_mps.z() >= config_.chip_min_vz_mps && h.vel_mps.norm() <= config_.max_speed_mps &&
+                           h.pos_m.z() > -0.05 && h.pos_m.z() < 0.25 &&
                            fit->chi2 <= kFitChi2PerDof * std::max(1, fit->dof);
     if (!plausible || ground->chi2 - fit->chi2 < config_.chip_chi2_gain) return;
     flight_ = Flight{h, h, since_kick_, true, t};

@@ -3,6 +3,7 @@
 // against an independent truth is in world_tracking_test.cpp.
 #include <cmath>
 
+#include "rd/tracker/ball_flight.hpp"
 #include "rd/tracker/ball_motion.hpp"
 #include "rd/tracker/tracker.hpp"
 #include "synthetic.hpp"
@@ -166,4 +167,46 @@ TEST(BallTracker, KickIsFollowedAtOnce) {
         if (seen >= 3) CHECK(vel < 0.5);
     }
     LONGS_EQUAL(1, tracker.ball_stats().challenges - 1);  // the birth, and the kick
+}
+
+namespace {
+
+// Chips the tracker recognises in a ball lying still at hop.pos_m for 1 s, then seen by
+// one camera 4 m above (1, 0) following hop (without noise) for 0.3 s.
+std::uint64_t chips_in(const Hop& hop) {
+    constexpr double kBallRadius_m = 0.0215;
+    constexpr double kFrame_s = 1.0 / 60.0;
+    const Eigen::Vector3d camera_m(1.0, 0.0, 4.0);
+    vision::CameraInfo camera;
+    camera.position_m = camera_m;
+    Tracker tracker;
+    tracker.set_geometry(vision::FieldGeometry{}, std::nullopt, std::span(&camera, 1));
+    for (int k = 0; k < 78; ++k) {
+        const double t = k * kFrame_s;
+        vision::DetectionFrame frame;
+        frame.frame_number = static_cast<std::uint32_t>(k);
+        frame.t_capture_s = t;
+        const Eigen::Vector2d at = t < hop.t0_s ? seen_from(hop, hop.t0_s, camera_m, kBallRadius_m)
+                                                : seen_from(hop, t, camera_m, kBallRadius_m);
+        frame.balls = {{at, 0.9}};
+        tracker.process(frame);
+    }
+    return tracker.ball_stats().chips;
+}
+
+}  // namespace
+
+// Seen in perspective, a ball rising off the floor fits a hop far better than a roll: a
+// chip a robot can kick (2.8 m/s at 45 degrees) is taken for one; the same kind of path
+// faster than any kicked ball (15 m/s, as a ball pushed and turned by a robot can look)
+// is not.
+TEST(BallTracker, OnlyAHopAKickerCanMakeIsAChip) {
+    Hop chip;
+    chip.t0_s = 1.0;
+    chip.pos_m = {-1.0, 0.5, 0.0215};
+    chip.vel_mps = {2.0, 0.0, 2.0};
+    LONGS_EQUAL(1, chips_in(chip));
+    Hop absurd = chip;
+    absurd.vel_mps = {2.0, 0.0, 15.0};
+    LONGS_EQUAL(0, chips_in(absurd));
 }
