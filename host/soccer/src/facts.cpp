@@ -28,6 +28,17 @@ bool toward_our_goal(const Situation& s) {
     return std::abs(y) <= 0.5 * s.field.goal_width_m + kBallRadius_m;
 }
 
+// The game controller says during a stop what comes next: our free kick lets the taker
+// stand on its kick line before the kick is allowed.
+bool our_free_kick_next(const world::Snapshot& w) {
+    using referee::Command;
+    if (!w.referee.last_message || !w.referee.last_message->next_command) return false;
+    const Command next = *w.referee.last_message->next_command;
+    const bool yellow = next == Command::DirectFreeYellow || next == Command::IndirectFreeYellow;
+    const bool blue = next == Command::DirectFreeBlue || next == Command::IndirectFreeBlue;
+    return w.our_color == vision::TeamColor::Yellow ? yellow : blue;
+}
+
 }  // namespace
 
 const SymbolTable& fact_symbols() {
@@ -67,6 +78,7 @@ FactValues evaluate_facts(const Situation& s, double play_time_s) {
     flag(Fact::OurFreeKick, free_kick && ours);
     flag(Fact::TheirFreeKick, free_kick && theirs);
     flag(Fact::IndirectFreeKick, free_kick && game.indirect);
+    flag(Fact::OurFreeKickNext, phase == Phase::Stop && our_free_kick_next(w));
     flag(Fact::OurBallPlacement, placement && ours);
     flag(Fact::TheirBallPlacement, placement && theirs);
     flag(Fact::KickAllowed, phase == Phase::Kickoff || phase == Phase::Penalty || phase == Phase::FreeKick);

@@ -307,3 +307,45 @@ TEST(Engine, CommandsKeepWithinTheRobotsAbilities) {
     CHECK(fastest_mps <= 1.2f + 1e-4f);
     CHECK(fastest_mps > 0.9f);
 }
+
+namespace {
+
+// Seconds from our free kick's start until it is taken (-1: not in 4 s), after a stop of
+// 3 s in which the referee did or did not say that our free kick comes next.
+double free_kick_taken_after(unsigned seed, bool announced) {
+    Scene scene = six_a_side(seed);
+    scene.phase(Phase::Stop).ball(1.0, -1.5);
+    if (announced) {
+        rd::referee::RefereeMessage next;
+        next.next_command = rd::referee::Command::DirectFreeBlue;  // the scene's team is blue
+        scene.edit().referee.last_message = next;
+    }
+    KinematicWorld w(scene);
+    Engine engine(shipped_book(), {});
+    const Violation stop = run(w, engine, 3.0, 2.0);
+    CHECK_EQUAL_TEXT(0, stop.frames, stop.first.c_str());
+    STRCMP_EQUAL(announced ? "our_free_kick_prepare" : "stop_formation", engine.tick(w.snapshot()).debug.play.c_str());
+    CHECK_EQUAL(0, w.kicks);
+    w.scene().phase(Phase::FreeKick, true);
+    const double start = w.t();
+    while (w.t() < start + 4.0) {
+        w.step(engine.tick(w.snapshot()).commands);
+        if (w.kicks > 0) return w.t() - start;
+    }
+    return -1.0;
+}
+
+}  // namespace
+
+// Told in the stop that our free kick comes next, the taker waits behind the ball on its
+// kick line (keeping the stop's distance) and takes the kick within a second of the start;
+// not told, it walks there when the kick is allowed.
+TEST(Engine, AnAnnouncedFreeKickIsPreparedInTheStop) {
+    for (unsigned seed = 80; seed < 83; ++seed) {
+        const double prepared = free_kick_taken_after(seed, true);
+        const double unprepared = free_kick_taken_after(seed, false);
+        CHECK(prepared > 0.0);
+        CHECK(prepared <= 1.0);
+        CHECK(unprepared > prepared);
+    }
+}

@@ -25,6 +25,7 @@ namespace rd::soccer {
     X(OurFreeKick, "our_free_kick", Bool, "our free kick, until the ball moves")                            \
     X(TheirFreeKick, "their_free_kick", Bool, "their free kick, until the ball moves")                      \
     X(IndirectFreeKick, "indirect_free_kick", Bool, "the free kick is indirect (no goal from it directly)") \
+    X(OurFreeKickNext, "our_free_kick_next", Bool, "stopped, and the referee's next command is our free kick")  \
     X(OurBallPlacement, "our_ball_placement", Bool, "we place the ball at the designated position")         \
     X(TheirBallPlacement, "their_ball_placement", Bool, "they place the ball")                              \
     X(KickAllowed, "kick_allowed", Bool, "a kickoff, penalty or free kick may be taken now")                \
