@@ -22,6 +22,22 @@ constexpr double kPlannerClearance_m = 0.03;  // RouteRequest::clearance_m
 constexpr double kEscapeSlack_m = 0.01;
 constexpr double kMinBallGap_m = kRobotRadius_m + kBallRadius_m + 0.05;  // centre to ball, not touching
 
+constexpr double kSettleWithin_m = 0.5;   // nearer its target than this, a robot steers itself ...
+constexpr double kSettleGain_per_s = 4.0;  // ... at this velocity per metre off it
+
+// The planner's time-optimal command, made from a state the vision shows some 30 ms late,
+// brakes too late over the last decimetres: the robot swings past its spot and back. In
+// proportion instead, never faster than it can still brake from.
+std::optional<Eigen::Vector2d> settle_velocity(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                               const motion::Limits& limits) {
+    const Eigen::Vector2d off = to - from;
+    const double d = off.norm();
+    if (d > kSettleWithin_m) return std::nullopt;
+    if (d < 1e-9) return Eigen::Vector2d::Zero().eval();
+    const double v = std::min({kSettleGain_per_s * d, std::sqrt(2.0 * limits.decel_mps2 * d), limits.v_max_mps});
+    return Eigen::Vector2d(off * (v / d));
+}
+
 void add_robots(std::vector<motion::Obstacle>& out, const std::vector<world::Robot>& robots, std::uint8_t skip_id,
                 bool skip) {
     for (const world::Robot& r : robots) {
@@ -125,11 +141,16 @@ codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot&
     motion::Limits limits = robot.limits;
     limits.v_max_mps = std::min({limits.v_max_mps, rules.speed_limit_mps, intent.speed_limit_mps});
 
+    // The last decimetres to a spot to stand on, in proportion (see settle_velocity).
+    std::optional<Eigen::Vector2d> own = intent.velocity_mps;
+    if (!own && !intent.wants_ball && intent.target_vel_mps.isZero() && !intent.leaving) {
+        own = settle_velocity(me.pos_m, intent.target_m, limits);
+    }
     Eigen::Vector2d velocity{0.0, 0.0};
-    const bool use_own_velocity = intent.velocity_mps && intent.velocity_mps->norm() <= limits.v_max_mps + 1e-9 &&
+    const bool use_own_velocity = own && own->norm() <= limits.v_max_mps + 1e-9 &&
                                   way_free(me.pos_m, intent.target_m, obstacles, s.field, rules);
     if (use_own_velocity) {
-        velocity = *intent.velocity_mps;
+        velocity = *own;
         debug.route_m = {me.pos_m, intent.target_m};
     } else {
         motion::RouteRequest r;

@@ -60,22 +60,6 @@ const world::Robot* their_robot(const Situation& s, std::span<const std::uint8_t
     return i < threats.size() ? s.theirs(threats[i]) : nullptr;
 }
 
-constexpr double kKeeperSettleWithin_m = 0.5;  // nearer its target than this, the keeper steers itself ...
-constexpr double kKeeperGain_per_s = 4.0;       // ... at this velocity per metre off it
-
-// The last stretch to the keeper's spot, proportional: the planner's time-optimal command,
-// made from a state the vision shows some 30 ms late, brakes too late over these few
-// decimetres and the keeper swings a robot's width either side of the spot (and lets in
-// a shot at the middle of the goal). Never faster than it can still brake from.
-void settle(Intent& in, const world::Robot& me, const RobotAbilities& robot) {
-    const Eigen::Vector2d off = in.target_m - me.pos_m;
-    const double d = off.norm();
-    if (d > kKeeperSettleWithin_m || d < 1e-9) return;
-    const double v = std::min({kKeeperGain_per_s * d, std::sqrt(2.0 * robot.limits.decel_mps2 * d),
-                               robot.limits.v_max_mps});
-    in.velocity_mps = Eigen::Vector2d(off * (v / d));
-}
-
 }  // namespace
 
 Intent goalkeeper(const SkillContext& c, const world::Robot& me) {
@@ -92,12 +76,10 @@ Intent goalkeeper(const SkillContext& c, const world::Robot& me) {
     if (const auto y = crossing_y(s.ball_m, s.ball_vel_mps, line_x);
         y && s.ball_vel_mps.norm() > 0.3 && std::abs(*y) < 0.5 * f.goal_width_m + 0.2) {
         in.target_m = {line_x, std::clamp(*y, -post_y, post_y)};
-        settle(in, me, c.robot);
         return in;
     }
     if (their_penalty) {
         in.target_m = {line_x, std::clamp(s.ball_m.y() * 0.3, -post_y, post_y)};
-        settle(in, me, c.robot);
         return in;
     }
     // A slow ball in our defense area: clear it, away from their robots.
@@ -112,7 +94,6 @@ Intent goalkeeper(const SkillContext& c, const world::Robot& me) {
     const double r = std::clamp(kKeeperArc_m * (1.0 - (dist - 1.0) / 4.0), kKeeperLine_m, kKeeperArc_m);
     in.target_m = on_goal_arc(f, s.ball_m, r);
     in.target_m.y() = std::clamp(in.target_m.y(), -post_y - 0.1, post_y + 0.1);
-    settle(in, me, c.robot);
     return in;
 }
 

@@ -1,6 +1,5 @@
 #include "rd/soccer/skill.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "rd/soccer/geometry.hpp"
@@ -66,25 +65,6 @@ TEST(Skills, TheGoalkeeperMovesToWhereARollingBallCrossesItsLine) {
     const Intent in = f.run(SkillId::Goalkeeper, {}, 0);
     DOUBLES_EQUAL(-4.5 + 0.12, in.target_m.x(), 1e-9);
     DOUBLES_EQUAL(1.0 - 2.38 / 2.5, in.target_m.y(), 1e-9);
-}
-
-// Near its spot the keeper steers itself in proportion to what is left (4 /s), never
-// faster than it can brake from (3 m/s^2) nor than its top speed: it settles on the spot
-// instead of swinging past it. Farther out, the route planner takes it.
-TEST(Skills, TheGoalkeeperSettlesOnItsSpotInProportion) {
-    // Crosses x = -4.38 at y = 0.048 (as above); the keeper stands on its line, off by dy.
-    for (const double dy : {0.3, 0.1, 0.01}) {
-        Scene scene;
-        scene.ball(-2.0, 1.0, -2.5, -1.0).ours(0, -4.38, 0.048 + dy).keeper(0);
-        const Intent in = Frame(scene).run(SkillId::Goalkeeper, {}, 0);
-        CHECK(in.velocity_mps.has_value());
-        const double v = std::min({4.0 * dy, std::sqrt(2.0 * kRobot.limits.decel_mps2 * dy), kRobot.limits.v_max_mps});
-        DOUBLES_EQUAL(0.0, in.velocity_mps->x(), 1e-9);
-        DOUBLES_EQUAL(-v, in.velocity_mps->y(), 1e-9);
-    }
-    Scene far;
-    far.ball(-2.0, 1.0, -2.5, -1.0).ours(0, -4.38, -0.6).keeper(0);
-    CHECK_FALSE(Frame(far).run(SkillId::Goalkeeper, {}, 0).velocity_mps.has_value());
 }
 
 TEST(Skills, TheGoalkeeperStaysOnTheGoalLineAtTheirPenalty) {

@@ -1,0 +1,54 @@
+// The motion stage's own steering: the last decimetres to a spot to stand on.
+#include "rd/soccer/motion_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rd/soccer/rules.hpp"
+#include "scene.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace rd::soccer;
+using rd::referee::Phase;
+using rd::soccer::test::Scene;
+
+namespace {
+
+// The field velocity commanded to robot 1, standing still at the origin facing +x, for an
+// intent to stand at `target`.
+Eigen::Vector2d commanded(const Eigen::Vector2d& target, bool wants_ball) {
+    Scene scene;
+    scene.phase(Phase::Running).ball(3.0, 2.0).ours(1, 0.0, 0.0);
+    const Situation s = analyse(scene.get());
+    Intent in;
+    in.target_m = target;
+    in.wants_ball = wants_ball;
+    const RulesConfig rules_config;
+    const RobotRules rules = rules_for(s, RoleKind::Other, false, rules_config);
+    MotionStage stage;
+    RobotDebug debug;
+    const RobotAbilities robot;
+    const auto c = stage.command(s, *s.ours(1), in, rules, robot, rules_config, false, debug);
+    return {c.vx_mps, c.vy_mps};
+}
+
+}  // namespace
+
+TEST_GROUP(MotionStage){};
+
+// Near its spot a robot steers itself in proportion to what is left (4 /s), never faster
+// than it can brake from (3 m/s^2): it settles instead of swinging past (the planner's
+// time-optimal command from a state the vision shows late overshoots). Farther out, and
+// on the way to the ball, the planner drives: from rest, one period's acceleration.
+TEST(MotionStage, ARobotSettlesOnItsSpotInProportion) {
+    const RobotAbilities robot;
+    for (const double d : {0.4, 0.2, 0.02}) {
+        const Eigen::Vector2d v = commanded({d, 0.0}, false);
+        const double expected = std::min({4.0 * d, std::sqrt(2.0 * robot.limits.decel_mps2 * d), robot.limits.v_max_mps});
+        DOUBLES_EQUAL(expected, v.x(), 1e-3);
+        DOUBLES_EQUAL(0.0, v.y(), 1e-3);
+    }
+    CHECK(commanded({0.2, 0.0}, true).x() < 0.2);   // to the ball: the planner's
+    CHECK(commanded({1.5, 0.0}, false).x() < 0.2);  // far: the planner's
+}
