@@ -37,18 +37,18 @@ Eigen::Vector2d commanded(const Eigen::Vector2d& target, bool wants_ball) {
 
 TEST_GROUP(MotionStage){};
 
-// Near its spot a robot steers itself in proportion to what is left (4 /s), never faster
+// Within 0.25 m of its spot a robot steers itself in proportion to what is left (4 /s), never faster
 // than it can brake from (3 m/s^2): it settles instead of swinging past (the planner's
 // time-optimal command from a state the vision shows late overshoots). Farther out, and
 // on the way to the ball, the planner drives: from rest, one period's acceleration.
 TEST(MotionStage, ARobotSettlesOnItsSpotInProportion) {
     const RobotAbilities robot;
-    for (const double d : {0.4, 0.2, 0.02}) {
+    for (const double d : {0.24, 0.1, 0.02}) {
         const Eigen::Vector2d v = commanded({d, 0.0}, false);
         const double expected = std::min({4.0 * d, std::sqrt(2.0 * robot.limits.decel_mps2 * d), robot.limits.v_max_mps});
         DOUBLES_EQUAL(expected, v.x(), 1e-3);
         DOUBLES_EQUAL(0.0, v.y(), 1e-3);
     }
     CHECK(commanded({0.2, 0.0}, true).x() < 0.2);   // to the ball: the planner's
-    CHECK(commanded({1.5, 0.0}, false).x() < 0.2);  // far: the planner's
+    CHECK(commanded({0.4, 0.0}, false).x() < 0.2);  // farther: the planner's
 }
