@@ -22,7 +22,7 @@ constexpr double kPlannerClearance_m = 0.03;  // RouteRequest::clearance_m
 constexpr double kEscapeSlack_m = 0.01;
 constexpr double kMinBallGap_m = kRobotRadius_m + kBallRadius_m + 0.05;  // centre to ball, not touching
 
-constexpr double kSettleWithin_m = 0.25;  // nearer its target than this, a robot steers itself ...
+constexpr double kSettleWithin_m = 0.25;   // nearer its target than this, a robot steers itself ...
 constexpr double kSettleGain_per_s = 4.0;  // ... at this velocity per metre off it
 
 // The planner's time-optimal command, made from a state the vision shows some 30 ms late,
@@ -147,8 +147,8 @@ codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot&
         own = settle_velocity(me.pos_m, intent.target_m, limits);
     }
     Eigen::Vector2d velocity{0.0, 0.0};
-    const bool use_own_velocity = own && own->norm() <= limits.v_max_mps + 1e-9 &&
-                                  way_free(me.pos_m, intent.target_m, obstacles, s.field, rules);
+    const bool use_own_velocity =
+        own && own->norm() <= limits.v_max_mps + 1e-9 && way_free(me.pos_m, intent.target_m, obstacles, s.field, rules);
     if (use_own_velocity) {
         velocity = *own;
         debug.route_m = {me.pos_m, intent.target_m};

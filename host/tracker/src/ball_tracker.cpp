@@ -204,10 +204,10 @@ void BallTracker::refit_kick() {
         kicked ? fit_kick(rest_seen_, since_kick_, learnt_slide_decel_, config_.meas_sigma_m, kMaxKickSpeed_mps)
                : std::nullopt;
     // Until a second instant tells the speed the challenger keeps its own prior (the jump over
-    // the time since the ball was last seen lying). Slower than a ball at rest: no kick, the
-    // jump was noise.
-    if (kick && kick->vel_mps.norm() < kAtRest_mps) kick_ = 0;
-    if (kick && kick_ != 0 && kick->chi2 <= kFitChi2PerDof * std::max(1, kick->dof)) {
+    // the time since the ball was last seen lying). A slow first fit does not end the kick:
+    // its first two instants can lie so close to the kick that the fit sees no speed yet
+    // (3 m/s in SimTracking with clang's noise draws: ending it there lost the kick, 2.9 m/s off).
+    if (kick && kick->chi2 <= kFitChi2PerDof * std::max(1, kick->dof)) {
         k.pos_m = kick->pos_m;
         k.vel_mps = kick->vel_mps;
         t_fit = kick->t_s;

@@ -11,6 +11,8 @@
 
 // Last: CppUTest redefines new for leak detection.
 #include <CppUTest/TestHarness.h>
+// After TestHarness.h, which it needs.
+#include <CppUTest/MemoryLeakWarningPlugin.h>
 
 using namespace rd::sim;
 
@@ -110,7 +112,12 @@ TEST(MatchControl, APlacementTheFieldCannotTakeIsRefusedWithTheReason) {
     LONGS_EQUAL(2, c.take_placements().size());
 }
 
-TEST_GROUP(MatchSteering){};
+// The two teams' loops run on two threads, and CppUTest's leak detector is not thread-safe.
+TEST_GROUP(MatchSteering){void setup() override{MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+}
+void teardown() override { MemoryLeakWarningPlugin::restoreNewDeleteOverloads(); }
+}
+;
 
 // The ball the vision saw in the newest snapshot (one camera: it sees the whole field), in
 // the field frame (yellow defends +x first: its team frame is turned round).

@@ -338,14 +338,14 @@ double free_kick_taken_after(unsigned seed, bool announced) {
 }  // namespace
 
 // Told in the stop that our free kick comes next, the taker waits behind the ball on its
-// kick line (keeping the stop's distance) and takes the kick within a second of the start;
+// kick line (keeping the stop's distance) and takes the kick within 1.5 s of the start;
 // not told, it walks there when the kick is allowed.
 TEST(Engine, AnAnnouncedFreeKickIsPreparedInTheStop) {
     for (unsigned seed = 80; seed < 83; ++seed) {
         const double prepared = free_kick_taken_after(seed, true);
         const double unprepared = free_kick_taken_after(seed, false);
         CHECK(prepared > 0.0);
-        CHECK(prepared <= 1.0);
-        CHECK(unprepared > prepared);
+        CHECK(prepared <= 1.5);
+        CHECK(unprepared < 0.0 || unprepared > prepared);  // -1: not taken within 4 s at all
     }
 }

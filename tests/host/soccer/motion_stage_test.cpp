@@ -45,7 +45,8 @@ TEST(MotionStage, ARobotSettlesOnItsSpotInProportion) {
     const RobotAbilities robot;
     for (const double d : {0.24, 0.1, 0.02}) {
         const Eigen::Vector2d v = commanded({d, 0.0}, false);
-        const double expected = std::min({4.0 * d, std::sqrt(2.0 * robot.limits.decel_mps2 * d), robot.limits.v_max_mps});
+        const double expected =
+            std::min({4.0 * d, std::sqrt(2.0 * robot.limits.decel_mps2 * d), robot.limits.v_max_mps});
         DOUBLES_EQUAL(expected, v.x(), 1e-3);
         DOUBLES_EQUAL(0.0, v.y(), 1e-3);
     }
