@@ -39,4 +39,5 @@ endforeach()
 
 add_library(rd_proto STATIC ${_srcs})
 target_include_directories(rd_proto SYSTEM PUBLIC "${_gen}" "${_gen}/rd/proto")
+target_include_directories(rd_proto PUBLIC include)  # our hand-written helpers (wire_bytes.hpp)
 target_link_libraries(rd_proto PUBLIC protobuf::libprotobuf)

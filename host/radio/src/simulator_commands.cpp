@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "grsim_packet.pb.h"
+#include "rd/proto/wire_bytes.hpp"
 #include "ssl_simulation_robot_control.pb.h"
 
 namespace rd::radio {
@@ -11,13 +12,6 @@ namespace rd::radio {
 namespace {
 
 constexpr double kRadpsToRpm = 60.0 / (2.0 * std::numbers::pi);
-
-template <typename Message>
-std::vector<std::uint8_t> bytes_of(const Message& m) {
-    std::vector<std::uint8_t> out(m.ByteSizeLong());
-    (void)m.SerializeToArray(out.data(), static_cast<int>(out.size()));
-    return out;
-}
 
 }  // namespace
 
@@ -41,7 +35,7 @@ std::vector<std::uint8_t> grsim_packet(const codec::CommandFrame& frame, bool ye
         c->set_spinner(r.dribbler_radps > 0.0f);
         c->set_wheelsspeed(false);
     }
-    return bytes_of(p);
+    return proto::bytes_of(p);
 }
 
 std::vector<std::uint8_t> robot_control(const codec::CommandFrame& frame, double chip_angle_deg) {
@@ -58,7 +52,7 @@ std::vector<std::uint8_t> robot_control(const codec::CommandFrame& frame, double
         c->set_kick_angle(kick && r.kick.kind == codec::KickKind::Chip ? static_cast<float>(chip_angle_deg) : 0.0f);
         c->set_dribbler_speed(static_cast<float>(r.dribbler_radps * kRadpsToRpm));
     }
-    return bytes_of(p);
+    return proto::bytes_of(p);
 }
 
 }  // namespace rd::radio

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "game_event_decode.hpp"
+#include "rd/proto/wire_bytes.hpp"
 #include "ssl_gc_referee.pb.h"
 
 namespace rd::referee {
@@ -203,9 +204,7 @@ std::vector<std::uint8_t> encode_referee(const RefereeMessage& m) {
     if (m.match_type != MatchType::Unknown) r.set_match_type(static_cast<std::int32_t>(m.match_type));
     if (!m.status_message.empty()) r.set_status_message(m.status_message);
     for (const GameEvent& e : m.game_events) detail::encode_game_event(e, *r.add_game_events());
-    std::vector<std::uint8_t> bytes(r.ByteSizeLong());
-    (void)r.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-    return bytes;
+    return proto::bytes_of(r);
 }
 
 }  // namespace rd::referee

@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "rd/proto/wire_bytes.hpp"
 #include "remote_checks.hpp"
 #include "ssl_simulation_control.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
@@ -113,13 +114,6 @@ void add_error(google::protobuf::RepeatedPtrField<proto::SimulatorError>& to, co
     e->set_message(issue.message);
 }
 
-template <typename Message>
-std::vector<std::uint8_t> bytes_of(const Message& m) {
-    std::vector<std::uint8_t> out(m.ByteSizeLong());
-    (void)m.SerializeToArray(out.data(), static_cast<int>(out.size()));
-    return out;
-}
-
 }  // namespace
 
 Result<std::vector<RemoteCommand>, RemoteDecodeError> decode_robot_control(std::span<const std::uint8_t> bytes,
@@ -186,13 +180,13 @@ std::vector<std::uint8_t> encode_robot_control_response(const std::vector<Remote
         out->set_id(f.id);
         out->set_dribbler_ball_contact(f.dribbler_ball_contact);
     }
-    return bytes_of(r);
+    return proto::bytes_of(r);
 }
 
 std::vector<std::uint8_t> encode_simulator_response(const std::vector<RemoteIssue>& errors) {
     proto::SimulatorResponse r;
     for (const RemoteIssue& e : errors) add_error(*r.mutable_errors(), e);
-    return bytes_of(r);
+    return proto::bytes_of(r);
 }
 
 }  // namespace rd::sim

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rd/proto/wire_bytes.hpp"
 #include "ssl_vision_wrapper.pb.h"
 
 namespace rd::vision {
@@ -136,9 +137,7 @@ std::vector<std::uint8_t> encode_vision(const VisionPacket& packet) {
         if (packet.ball_models) fill(*geometry->mutable_models(), *packet.ball_models);
     }
     if (packet.source != VisionSource::Unknown) w.set_source(static_cast<int>(packet.source));
-    std::vector<std::uint8_t> bytes(w.ByteSizeLong());
-    (void)w.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-    return bytes;
+    return proto::bytes_of(w);
 }
 
 }  // namespace rd::vision

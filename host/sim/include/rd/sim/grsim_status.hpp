@@ -19,13 +19,12 @@ struct GrsimRobotStatus {
 
 class GrsimStatus {
    public:
-    explicit GrsimStatus(std::size_t robots_per_team) : last_(2 * robots_per_team), per_team_(robots_per_team) {}
+    explicit GrsimStatus(std::size_t robots_per_team) : last_(2 * robots_per_team) {}
     // `now`: the team's robots by id. The encoded Robots_Status of those that changed; empty if none.
     [[nodiscard]] std::vector<std::uint8_t> changes(TeamColor team, std::span<const GrsimRobotStatus> now);
 
    private:
-    std::vector<GrsimRobotStatus> last_;  // team-major
-    std::size_t per_team_;
+    std::vector<GrsimRobotStatus> last_;  // team-major, both teams
 };
 
 }  // namespace rd::sim
