@@ -543,9 +543,10 @@ def case_sim_controls(args, driver):
         check(math.dist(seen, target) < 0.03, f"the vision sees the ball at {seen}, put at {target}")
         check(f["timeline"]["paused"], "still paused after the placement's frame")
         # The tracker takes it some frames later, stepped: a jump is not the ball until a ball at
-        # 10 m/s could have gone that far unseen, and at the latest when the old track dies after
-        # 1 s unseen (60 frames; a chip flight in the air when it was paused also ends then).
-        for tracker_frames in range(75):
+        # 10 m/s could have gone that far unseen. A ball the tracker believed in a chip's flight
+        # when the match was paused is believed until its predicted landing, and the reach counts
+        # from there (a 6 m jump after a landing: 0.6 s more), so up to 2 s (120 frames).
+        for tracker_frames in range(120):
             if f["snapshot"]["ball"] and math.dist(f["snapshot"]["ball"]["pos_m"], target) < 0.03:
                 break
             seq = f["snapshot"]["sequence"]
