@@ -21,7 +21,6 @@ constexpr float kDischarged_V = 30.0f;  // the kicker's "safe" voltage, where it
 constexpr float kKickDrop_V = 3.0f;     // less than this: no kick
 constexpr std::uint16_t kKickerTarget = 0x0200;
 constexpr std::uint16_t kDribblerSpeed = 0x000A;
-constexpr int kCommandsFlowMs = 200;
 constexpr double kWheelHeldFraction = 0.5;  // a wheel holding less than half its command does not follow
 
 bool ready(KickerState s) { return s == KickerState::Ready; }
@@ -253,8 +252,17 @@ Exit Bench::wheels(float speed_radps, double seconds) {
         fmt::format("{}: each wheel in turn at {:.1f} rad/s for {:.1f} s (the robot may move: put it on its "
                     "stand)",
                     who(), speed_radps, seconds));
-    // The wheels turn only while command frames come: let the first ones arrive.
-    if (!run(kCommandsFlowMs)) return Exit::NotDone;
+    // The wheels turn only while the robot takes our command frames; right after another
+    // host (the last rd bench) it takes ours only once that one's have timed out.
+    if (!run(static_cast<int>(config_.answer_wait_s * 1000.0),
+             [&] { return station_.takes_our_commands(config_.robot); })) {
+        return Exit::NotDone;
+    }
+    if (!station_.takes_our_commands(config_.robot)) {
+        out_.line(fmt::format("rd bench: {} does not take our commands after {:.1f} s (another host commanding it?)",
+                              who(), config_.answer_wait_s));
+        return Exit::NotDone;
+    }
     bool all_good = true;
     for (std::uint8_t wheel = 0; wheel < codec::kBenchWheelCount; ++wheel) {
         std::array<std::uint8_t, codec::kBenchWheelFrameBytes> frame{};

@@ -24,11 +24,21 @@ SendId Station::command(std::span<const codec::RobotCommand> robots) {
     codec::CommandFrame f{};
     f.team_id = team_;
     f.sequence = next_sequence();
+    if (!first_command_sequence_) first_command_sequence_ = f.sequence;
+    last_command_sequence_ = f.sequence;
     f.robot_count = static_cast<std::uint8_t>(std::min(robots.size(), codec::kMaxRobotsPerCommand));
     for (std::size_t i = 0; i < f.robot_count; ++i) f.robots[i] = robots[i];
     std::array<std::uint8_t, codec::kMaxCommandFrameBytes> bytes{};
     const auto e = codec::encode_command(f, bytes);
     return radio_.send_command(std::span<const std::uint8_t>(bytes).first(e.size));
+}
+
+bool Station::takes_our_commands(std::uint8_t robot) const {
+    const auto& seen = telemetry_[robot];
+    if (!first_command_sequence_ || !seen) return false;
+    const std::uint16_t echoed = seen->telemetry.last_command_sequence;
+    return !codec::sequence_newer(*first_command_sequence_, echoed) &&
+           !codec::sequence_newer(echoed, last_command_sequence_);
 }
 
 Result<SendId, RadioError> Station::send(std::optional<std::uint8_t> robot, std::span<const std::uint8_t> frame) {

@@ -105,6 +105,24 @@ TEST(BenchOnSim, EachWheelFollows) {
     LONGS_EQUAL(4, firmware().link().status().counters.bench_wheels);
 }
 
+// The last rd bench stopped a moment ago, its command sequence ahead of ours: the robot
+// takes our commands only once its have timed out, and a wheel test begun before that
+// would be braked by the failsafe mid-way.
+TEST(BenchOnSim, AWheelTestRightAfterAnotherHostWaitsForTheRobotToTakeOurCommands) {
+    for (int i = 0; i < 1000; ++i) (void)rig->station->next_sequence();
+    // A failsafe timeout longer than the bench's start-up, so the race is certain.
+    LONGS_EQUAL(static_cast<int>(Exit::Ok), static_cast<int>(bench->param_set("link.failsafe_timeout", "600")));
+    LONGS_EQUAL(static_cast<int>(Exit::Ok), static_cast<int>(bench->dribble(100.0f, 0.5)));
+    auto station =
+        std::make_unique<rd::radio::Station>(*rig->radio, std::uint8_t{0}, [this] { return rig->port->now_ns(); });
+    CHECK_FALSE(station->takes_our_commands(3));
+    Bench next(*station, rig->out, config, rig->stop);
+    rig->out.lines.clear();
+    LONGS_EQUAL(static_cast<int>(Exit::Ok), static_cast<int>(next.wheels(20.0f, 1.0)));
+    CHECK(station->takes_our_commands(3));
+    for (int w = 0; w < 4; ++w) CHECK(rig->out.said("wheel " + std::to_string(w) + ": asked +20.0 rad/s"));
+}
+
 TEST(BenchOnSim, IrSeesABallInTheMouth) {
     rig->robot(3).place_ball(rd::simboard::ball_in_mouth());
     LONGS_EQUAL(static_cast<int>(Exit::Ok), static_cast<int>(bench->ir()));

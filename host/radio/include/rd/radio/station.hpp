@@ -57,6 +57,11 @@ class Station {
                                               const std::function<void()>& every = {});
 
     [[nodiscard]] const std::optional<TelemetrySeen>& telemetry(std::uint8_t robot) const { return telemetry_[robot]; }
+    // Whether the robot's newest telemetry echoes a command frame this station sent. A
+    // robot keeps taking the host it took last (newer sequences only) until that host has
+    // been silent for the failsafe timeout, so a bench started right after another host
+    // must wait for this before anything that needs the robot commanded (a wheel test).
+    [[nodiscard]] bool takes_our_commands(std::uint8_t robot) const;
     // The newest ParamValue answering `sequence`, if it came.
     [[nodiscard]] std::optional<codec::ParamValue> param_value(std::uint16_t sequence) const;
     [[nodiscard]] const std::optional<codec::FlashStatus>& flash_status(std::uint8_t robot) const {
@@ -82,6 +87,8 @@ class Station {
     std::uint8_t team_;
     NowNs now_;
     std::uint16_t sequence_ = 0;
+    std::optional<std::uint16_t> first_command_sequence_;
+    std::uint16_t last_command_sequence_ = 0;
     RadioEvents events_;
     std::array<std::optional<TelemetrySeen>, 16> telemetry_{};
     std::array<std::optional<codec::FlashStatus>, 16> flash_{};
