@@ -11,7 +11,11 @@ struct MotionConfig {
     OmniGeometry geometry{};
     float gear_motor_per_wheel = 64.0f / 21.0f;  // gear 21:64 motor:wheel
     float encoder_counts_per_motor_rev = 2048.0f;
-    PidGains wheel_pid{0.0008f, 0.02f, 0.0f, 1.0f / 560.0f, 0.3f, 1.0f};  // kff: EC45 flat ≈ 560 rad/s at full duty
+    // kff: EC45 flat ≈ 560 rad/s at full duty. kp and ki were tuned on the loaded motor
+    // (the robot model's R J / k² of about 0.13 s, tests/boards/sim/robot_loops_test.cpp):
+    // gains tuned on a light 20 ms plant let the wheels lag the 3 m/s² ramp, wind up, and
+    // carry the robot 20 % past a 1.2 m/s command for 0.3 s.
+    PidGains wheel_pid{0.015f, 0.4f, 0.0f, 1.0f / 560.0f, 0.3f, 1.0f};
     float max_linear_accel_mps2 = 3.0f;
     float max_angular_accel_radps2 = 30.0f;
     float brake_decel_mps2 = 4.0f;  // failsafe stop: bounded deceleration

@@ -127,33 +127,35 @@ TEST(SimRobotLoops, BootsOnTheBoardDefaultsAndAnswersOverTheRadio) {
 }
 
 TEST(SimRobotLoops, WheelSpeedsFollowTheFirmwaresSetpointsWithItsDefaultGains) {
-    // 1 m/s forward: the firmware ramps its setpoint at 3 m/s^2 (333 ms) and its wheel PI
-    // loops (kp 0.0008, ki 0.02 per motor rad/s) drive the motors. The loaded motors' time
-    // constant (R J / k^2 with the body's share of inertia: about 0.13 s) makes the wheels
-    // lag the ramp, the integral winds up and the speed overshoots before it settles: the
-    // default gains were tuned on a 20 ms first-order plant (tests/firmware).
-    const StepResponse r = step_response(drive(1.0f));
+    // 1.2 m/s forward (a robot's pace in STOP, whose limit is 1.5 m/s): the firmware ramps
+    // its setpoint at 3 m/s^2 (400 ms) and its wheel PI loops (kp 0.015, ki 0.4 per motor
+    // rad/s) drive the loaded motors (R J / k^2 with the body's share of inertia: about
+    // 0.13 s). They follow the ramp closely enough that the speed overshoots by a few
+    // percent and settles within 2 % in under 0.1 s.
+    const StepResponse r = step_response(drive(1.2f));
     std::printf("\n  wheel step, default gains: overshoot %.1f %%, within 5 %% %d ms and 2 %% %d ms after the ramp\n",
                 100.0 * r.overshoot, r.settled_5_ms, r.settled_2_ms);
-    CHECK(r.settled_5_ms >= 0 && r.settled_5_ms <= 500);
-    CHECK(r.settled_2_ms >= 0 && r.settled_2_ms <= 900);
-    CHECK(r.overshoot < 0.30f);
-    DOUBLES_EQUAL(1.0, robot->body_velocity().vx_mps, 0.02);
+    CHECK(r.settled_5_ms >= 0 && r.settled_5_ms <= 30);
+    CHECK(r.settled_2_ms >= 0 && r.settled_2_ms <= 100);
+    CHECK(r.overshoot < 0.05f);
+    DOUBLES_EQUAL(1.2, robot->body_velocity().vx_mps, 0.02);
     DOUBLES_EQUAL(0.0, robot->body_velocity().vy_mps, 0.02);
 }
 
-TEST(SimRobotLoops, RetunedWheelGainsWrittenOverTheRadioSettleFaster) {
-    // A PID change shows up in the robot's motion: wheel.kp 0.01 and wheel.ki 0.2 (ids
-    // 0x0310, 0x0311) put the wheels within 2 % of their setpoint 150 ms after the ramp.
-    write_param(0x0310, 0.01f);
-    write_param(0x0311, 0.2f);
+TEST(SimRobotLoops, RetunedWheelGainsWrittenOverTheRadioShowInTheMotion) {
+    // A PID change shows up in the robot's motion: wheel.kp 0.0008 and wheel.ki 0.02 (ids
+    // 0x0310, 0x0311; gains tuned on a light 20 ms plant) let the wheels lag the ramp, the
+    // integral winds up, and the robot runs about 20 % over its 1.2 m/s for 0.4 s.
+    write_param(0x0310, 0.0008f);
+    write_param(0x0311, 0.02f);
     run_ms(100);
     LONGS_EQUAL(2, host->values.size());
-    const StepResponse r = step_response(drive(1.0f));
-    std::printf("\n  wheel step, kp 0.01 ki 0.2: overshoot %.1f %%, within 5 %% %d ms and 2 %% %d ms after the ramp\n",
+    const StepResponse r = step_response(drive(1.2f));
+    std::printf("\n  wheel step, kp 0.0008 ki 0.02: overshoot %.1f %%, within 5 %% %d ms and 2 %% %d ms after the ramp\n",
                 100.0 * r.overshoot, r.settled_5_ms, r.settled_2_ms);
-    CHECK(r.settled_2_ms >= 0 && r.settled_2_ms <= 150);
-    CHECK(r.overshoot < 0.07f);
+    CHECK(r.overshoot > 0.15f);
+    CHECK(r.settled_5_ms > 250);
+    DOUBLES_EQUAL(1.2, robot->body_velocity().vx_mps, 0.02);
 }
 
 TEST(SimRobotLoops, FailsafeStopsTheRobotAfterLinkLossInModelTime) {
@@ -282,15 +284,18 @@ TEST(SimRobotLoops, TheSameSeedAndInputsGiveTheSameRunBitForBit) {
         f.power_on();
         RobotCommand go = drive(1.5f, true);
         go.omega_radps = 1.0f;
+        std::vector<float> signal;  // the IR receiver's, noisy
         for (int ms = 0; ms < 2000; ++ms) {
             if (f.now() % 16'000'000 == 0) h.send_command(kTeam, go);
             h.service(f.now());
             f.step_ms(1);
+            signal.push_back(r.firmware().ball_sense().status().signal_counts[0]);
         }
         struct Outcome {
             Pose pose;
             std::vector<float> capacitor;
-        } out{r.pose(), {}};
+            std::vector<float> signal;
+        } out{r.pose(), {}, signal};
         for (const auto& t : h.telemetry) out.capacitor.push_back(t.capacitor_V);
         return out;
     };
@@ -298,9 +303,11 @@ TEST(SimRobotLoops, TheSameSeedAndInputsGiveTheSameRunBitForBit) {
     const auto b = run(7);
     const auto c = run(8);
     CHECK(a.pose.x_m == b.pose.x_m && a.pose.y_m == b.pose.y_m && a.pose.theta_rad == b.pose.theta_rad);
-    CHECK(a.capacitor == b.capacitor);
+    CHECK(a.capacitor == b.capacitor && a.signal == b.signal);
     CHECK(a.capacitor.size() > 15);
-    CHECK(a.pose.x_m != c.pose.x_m || a.capacitor != c.capacitor);  // the seed does reach the noise
+    // The seed does reach the noise: the IR receivers' (the wheel loops reject the ADC's
+    // half-count noise, so the pose need not differ).
+    CHECK(a.signal != c.signal);
 }
 
 TEST_GROUP(SimRobotFlash) {

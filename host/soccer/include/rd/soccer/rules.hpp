@@ -17,7 +17,7 @@
 namespace rd::soccer {
 
 struct RulesConfig {
-    double stop_speed_mps = 1.1;           // the rule: 1.5 m/s; a robot cruising at 1.2 overshot it briefly
+    double stop_speed_mps = 1.3;           // the rule: 1.5 m/s; the wheel loops overshoot a step by about 3 %
     double ball_distance_m = 0.65;         // centre to ball in stop / their set plays (rule 0.5 m + robot + margin)
     double their_defense_margin_m = 0.25;  // to their defense area in stop / free kicks (rule 0.2 m)
     double defense_margin_m = 0.05;        // a field robot's centre stays this far outside either defense area
