@@ -151,8 +151,9 @@ TEST(SimRobotLoops, RetunedWheelGainsWrittenOverTheRadioShowInTheMotion) {
     run_ms(100);
     LONGS_EQUAL(2, host->values.size());
     const StepResponse r = step_response(drive(1.2f));
-    std::printf("\n  wheel step, kp 0.0008 ki 0.02: overshoot %.1f %%, within 5 %% %d ms and 2 %% %d ms after the ramp\n",
-                100.0 * r.overshoot, r.settled_5_ms, r.settled_2_ms);
+    std::printf(
+        "\n  wheel step, kp 0.0008 ki 0.02: overshoot %.1f %%, within 5 %% %d ms and 2 %% %d ms after the ramp\n",
+        100.0 * r.overshoot, r.settled_5_ms, r.settled_2_ms);
     CHECK(r.overshoot > 0.15f);
     CHECK(r.settled_5_ms > 250);
     DOUBLES_EQUAL(1.2, robot->body_velocity().vx_mps, 0.02);
