@@ -7,6 +7,7 @@
 
 #include <fcntl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -59,7 +60,8 @@ std::pair<double, double> wilson(double wins, double n) {
     const double p = wins / n;
     const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
     const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n);
-    return {centre - half, centre + half};
+    // At p = 0 or 1 one end is the other bound exactly; rounding must not print -0.0 %.
+    return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
 }  // namespace
