@@ -20,6 +20,7 @@ constexpr double kAreaSampleStep_m = 0.05;
 constexpr double kShieldMargin_m = 0.02;
 constexpr double kPlannerClearance_m = 0.03;  // RouteRequest::clearance_m
 constexpr double kEscapeSlack_m = 0.01;
+constexpr double kLeaveBeyond_m = 0.1;  // a robot leaving a defense area aims this far past its edge
 constexpr double kMinBallGap_m = kRobotRadius_m + kBallRadius_m + 0.05;  // centre to ball, not touching
 
 constexpr double kSettleWithin_m = 0.25;   // nearer its target than this, a robot steers itself ...
@@ -141,23 +142,33 @@ codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot&
     motion::Limits limits = robot.limits;
     limits.v_max_mps = std::min({limits.v_max_mps, rules.speed_limit_mps, intent.speed_limit_mps});
 
+    // A robot inside their defense area's keep-out (it followed its shot, the game
+    // stopped around it) leaves it the shortest way first: a way to its spot planned as if
+    // the area were open may cross the area, and the stop's grace runs out.
+    const double their_keepout_m = kRobotRadius_m + rules.their_defense_margin_m;
+    const bool leaving_their_defense = s.field.in_their_defense(me.pos_m, their_keepout_m);
+    const Eigen::Vector2d target = leaving_their_defense
+                                       ? s.field.out_of_their_defense(me.pos_m, their_keepout_m + kLeaveBeyond_m)
+                                       : intent.target_m;
+
     // The last decimetres to a spot to stand on, in proportion (see settle_velocity).
-    std::optional<Eigen::Vector2d> own = intent.velocity_mps;
-    if (!own && !intent.wants_ball && intent.target_vel_mps.isZero() && !intent.leaving) {
-        own = settle_velocity(me.pos_m, intent.target_m, limits);
+    std::optional<Eigen::Vector2d> own = leaving_their_defense ? std::nullopt : intent.velocity_mps;
+    if (!own && !leaving_their_defense && !intent.wants_ball && intent.target_vel_mps.isZero() && !intent.leaving) {
+        own = settle_velocity(me.pos_m, target, limits);
     }
     Eigen::Vector2d velocity{0.0, 0.0};
     const bool use_own_velocity =
-        own && own->norm() <= limits.v_max_mps + 1e-9 && way_free(me.pos_m, intent.target_m, obstacles, s.field, rules);
+        own && own->norm() <= limits.v_max_mps + 1e-9 && way_free(me.pos_m, target, obstacles, s.field, rules);
     if (use_own_velocity) {
         velocity = *own;
-        debug.route_m = {me.pos_m, intent.target_m};
+        debug.route_m = {me.pos_m, target};
     } else {
         motion::RouteRequest r;
         r.robot = {me.pos_m, me.vel_mps};
         r.limits = limits;
-        r.to = intent.target_m;
-        r.to_vel = intent.target_vel_mps.norm() <= limits.v_max_mps ? intent.target_vel_mps : Eigen::Vector2d::Zero();
+        r.to = target;
+        r.to_vel = !leaving_their_defense && intent.target_vel_mps.norm() <= limits.v_max_mps ? intent.target_vel_mps
+                                                                                              : Eigen::Vector2d::Zero();
         r.obstacles = obstacles;
         r.field = shape_of(s.field);
         // Keep the rules' distance to their defense area (stop, free kicks) by growing it.

@@ -53,3 +53,40 @@ TEST(MotionStage, ARobotSettlesOnItsSpotInProportion) {
     CHECK(commanded({0.2, 0.0}, true).x() < 0.2);   // to the ball: the planner's
     CHECK(commanded({0.4, 0.0}, false).x() < 0.2);  // farther: the planner's
 }
+
+// The game stopped with our robot deep in their defense area's keep-out (it followed its
+// shot; 0.34 m in STOP: robot radius and the rules' margin): it leaves by the nearest
+// edge, 0.39 m to the side, before it heads for its spot 1.3 m beyond the area's front,
+// and is out in well under the stop's 2 s of grace. Planned as if the area were open, the
+// way to the spot crossed 1.1 m of it. An ideal robot that does what it is told.
+TEST(MotionStage, ARobotInTheirDefenseAreaInStopLeavesByTheNearestEdge) {
+    const RulesConfig rules_config;
+    const RobotAbilities robot;
+    MotionStage stage;
+    Eigen::Vector2d p{4.3, -0.95};
+    Eigen::Vector2d v{0.0, 0.0};
+    const Eigen::Vector2d spot{3.0, -0.9};
+    const double dt = robot.period_s;
+    double out_after_s = -1.0;
+    for (int i = 0; i < 125 && out_after_s < 0.0; ++i) {
+        Scene scene;
+        scene.phase(Phase::Stop).ball(0.0, 0.0).ours(1, p.x(), p.y(), 0.0, v.x(), v.y());
+        const Situation s = analyse(scene.get());
+        const RobotRules rules = rules_for(s, RoleKind::Other, false, rules_config);
+        const double keepout = 0.09 + rules.their_defense_margin_m;
+        CHECK(rules.their_defense_margin_m >= 0.2);
+        if (!s.field.in_their_defense(p, keepout)) {
+            out_after_s = i * dt;
+            break;
+        }
+        Intent in;
+        in.target_m = spot;
+        RobotDebug debug;
+        const auto c = stage.command(s, *s.ours(1), in, rules, robot, rules_config, false, debug);
+        v = {c.vx_mps, c.vy_mps};
+        if (i > 3) CHECK(v.y() < -std::fabs(v.x()));  // to the side, not along the area
+        p += v * dt;
+    }
+    CHECK(out_after_s > 0.0);
+    CHECK(out_after_s < 0.8);
+}
