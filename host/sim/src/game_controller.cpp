@@ -375,6 +375,7 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             pending_at_ns_ = now_ns + ns(config_.prepare_s);
             break;
         case Pending::Start:
+            if (put_back_first(now_ns, ball, Eigen::Vector2d(0.0, 0.0), Pending::Start)) break;
             if (msg_.stage == Stage::NormalFirstHalfPre || msg_.stage == Stage::NormalSecondHalfPre) {
                 msg_.stage = msg_.stage == Stage::NormalFirstHalfPre ? Stage::NormalFirstHalf : Stage::NormalSecondHalf;
                 stage_end_ns_ = now_ns + ns(config_.half_s);
@@ -384,7 +385,6 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             kick_pending_ = true;
             kicker_ = pending_team_;
             kick_spot_m = Eigen::Vector2d(0.0, 0.0);
-            replace_ball_on_spot(ball);
             kick_allowed_ns_ = now_ns;
             break;
         case Pending::Placement:
@@ -393,16 +393,19 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             ++counters_[at(pending_team_)].placements.tried;
             std::fill(interfering_since_ns_.begin(), interfering_since_ns_.end(), -1);
             break;
-        case Pending::FreeKick:
+        case Pending::FreeKick: {
+            const Eigen::Vector2d spot =
+                placed_by_team_m_.value_or(msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0)));
+            if (put_back_first(now_ns, ball, spot, Pending::FreeKick)) break;
             msg_.next_command.reset();
             command(for_team(pending_team_, Command::DirectFreeYellow, Command::DirectFreeBlue), now_ns);
             kick_pending_ = true;
             kicker_ = pending_team_;
-            kick_spot_m = placed_by_team_m_.value_or(msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0)));
+            kick_spot_m = spot;
             placed_by_team_m_.reset();
-            replace_ball_on_spot(ball);
             kick_allowed_ns_ = now_ns;
             break;
+        }
         case Pending::SecondHalf:
             msg_.stage = Stage::NormalSecondHalfPre;
             blue_positive_ = !blue_positive_;
@@ -431,8 +434,22 @@ void GameController::update(std::int64_t now_ns, const BallState& ball, const st
 // standing at it, a bump) is put back before the kick is allowed, as the referee would:
 // otherwise it counts as in play at once and, left in their half at our kickoff, our kicker
 // may not reach it.
-void GameController::replace_ball_on_spot(const BallState& ball) {
-    if ((ball.pos_m.head<2>() - kick_spot_m).norm() > referee::kBallMovedDistance_m) placement_ = kick_spot_m;
+// A ball moved off its spot during STOP (pushed, or shot by a robot that ignored the
+// stop) is put back, and the command waits until the teams have seen it lie there: a
+// team that saw it move as the kick was allowed would take it for kicked, and play on.
+// A few tries only, so a ball pushed off again and again cannot hold up the match.
+bool GameController::put_back_first(std::int64_t now_ns, const BallState& ball, const Eigen::Vector2d& spot,
+                                    Pending then) {
+    if ((ball.pos_m.head<2>() - spot).norm() <= referee::kBallMovedDistance_m || put_backs_ >= kMaxPutBacks) {
+        put_backs_ = 0;
+        return false;
+    }
+    ++put_backs_;
+    placement_ = spot;
+    placed_ns_ = now_ns;
+    pending_ = then;
+    pending_at_ns_ = now_ns + ns(config_.put_back_settle_s);
+    return true;
 }
 
 std::optional<Eigen::Vector2d> GameController::take_ball_placement() {

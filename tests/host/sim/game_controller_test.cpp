@@ -106,19 +106,59 @@ TEST(GameController, AScoredBallStaysInTheNet) {
     DOUBLES_EQUAL(0.1, placed->y(), 1e-9);
 }
 
-TEST(GameController, ABallPushedOffTheKickoffSpotIsPutBackAtNormalStart) {
+TEST(GameController, ABallPushedOffTheKickoffSpotIsPutBackBeforeNormalStart) {
     Field f;
     f.advance(2.0);
     CHECK(f.gc.state().command == Command::PrepareKickoffBlue);
     f.ball.pos_m = {0.36, 0.06, 0.0215};  // a robot taking its place pushed it
     f.advance(3.0);
-    CHECK(f.gc.state().command == Command::NormalStart);
+    // Put back when NORMAL_START was due; the start waits until it has lain there 1 s.
+    CHECK(f.gc.state().command == Command::PrepareKickoffBlue);
     DOUBLES_EQUAL(0.0, f.ball.pos_m.x(), 1e-9);
     DOUBLES_EQUAL(0.0, f.ball.pos_m.y(), 1e-9);
+    f.advance(1.0);
+    CHECK(f.gc.state().command == Command::NormalStart);
     CHECK_FALSE(f.gc.running());  // not in play until kicked
     // Not taken in 10 s: FORCE_START, as for a free kick.
     f.advance(10.1);
     CHECK(f.gc.state().command == Command::ForceStart);
+}
+
+// A robot shot the ball away during STOP (seed 35: it was rolling at 3.6 m/s when the free
+// kick came, and the controller put it back on its spot that instant; a host that saw it
+// move then played on). The free kick waits until the ball has lain on its spot 1 s,
+// and a ball that keeps being moved holds the match up three times at most.
+TEST(GameController, ABallShotAwayInStopIsPutBackAndLiesThereBeforeTheFreeKick) {
+    Field f;
+    f.into_play();
+    // Out over the touch line after blue kicked off: yellow's free kick at (1, 2.8).
+    f.ball.pos_m = {1.0, 3.05, 0.0215};
+    f.advance(0.01);
+    CHECK(f.gc.state().command == Command::Stop);
+    f.advance(2.0);
+    DOUBLES_EQUAL(2.8, f.ball.pos_m.y(), 1e-9);  // the controller placed it, halfway through the STOP
+    f.ball.pos_m = {-1.0, 1.0, 0.0215};          // shot away
+    f.advance(1.1);
+    CHECK(f.gc.state().command == Command::Stop);  // the free kick was due; the ball is back first
+    DOUBLES_EQUAL(1.0, f.ball.pos_m.x(), 1e-9);
+    DOUBLES_EQUAL(2.8, f.ball.pos_m.y(), 1e-9);
+    f.advance(1.0);
+    CHECK(f.gc.state().command == Command::DirectFreeYellow);
+    CHECK_FALSE(f.gc.running());
+    // Out again, and moved off again and again before the next free kick: put back three
+    // times, then taken as it lies.
+    f.ball.pos_m = {1.0, 3.05, 0.0215};
+    f.advance(0.01);
+    CHECK(f.gc.state().command == Command::Stop);
+    int put_backs = 0;
+    for (int i = 0; i < 16 && f.gc.state().command == Command::Stop; ++i) {
+        f.advance(0.5);
+        if (f.ball.pos_m.x() == 1.0 && f.ball.pos_m.y() == 2.8) ++put_backs;
+        f.ball.pos_m = {-1.0, 1.0, 0.0215};
+    }
+    const Command kick = f.gc.state().command;
+    CHECK(kick == Command::DirectFreeYellow || kick == Command::DirectFreeBlue);
+    LONGS_EQUAL(4, put_backs);  // the controller's own placement in STOP, and three put-backs
 }
 
 TEST(GameController, ABallOverTheCrossbarHeightIsNoGoalButAGoalLineOut) {

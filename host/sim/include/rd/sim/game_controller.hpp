@@ -60,6 +60,7 @@ struct GameConfig {
     double placement_clearance_m = 0.05;               // the placing team's robots from the placed ball
     double placement_corridor_m = 0.5;                 // the other team from the ball's path
     double placement_settle_s = 1.0;                   // STOP before a placement, and after its success
+    double put_back_settle_s = 1.0;                    // a ball put back on its spot lies this long before the kick
     std::array<bool, 2> can_place_ball{false, false};  // per team (yellow, blue)
     std::uint8_t keeper_id = 0;
     TeamColor first_kickoff = TeamColor::Blue;
@@ -131,7 +132,7 @@ class GameController {
     void command(referee::Command c, std::int64_t now_ns);
     void stop_play(std::int64_t now_ns, referee::GameEvent event, bool record = true);
     void free_kick_after_stop(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m);
-    void replace_ball_on_spot(const BallState& ball);
+    bool put_back_first(std::int64_t now_ns, const BallState& ball, const Eigen::Vector2d& spot, Pending then);
     void award_free_kick(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m, bool second_try);
     void controller_places(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m);
     void check_placement(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots);
@@ -157,6 +158,8 @@ class GameController {
     std::int64_t kick_allowed_ns_ = 0;
     std::int64_t stoppage_ns_ = 0;  // when play last stopped
     std::int64_t placed_ns_ = 0;    // ... or the ball was last placed (distances count from then)
+    static constexpr int kMaxPutBacks = 3;
+    int put_backs_ = 0;  // for the command now due
     Pending pending_ = Pending::Stop;
     std::int64_t pending_at_ns_ = 0;
     TeamColor pending_team_ = TeamColor::Blue;
