@@ -88,6 +88,39 @@ Eigen::Vector2d shield(const Eigen::Vector2d& v, const Eigen::Vector2d& p, const
     return out;
 }
 
+// The nearest spot just outside their defense area's keep-out, along its front and its
+// two sides, in steps, that the robot can drive to straight; else the nearest one not
+// taken. The nearest edge's point may be taken by another robot, or walled off (their
+// team stands in front of its area in a stop), and a way to it goes nowhere.
+Eigen::Vector2d way_out_of_their_defense(const Eigen::Vector2d& p, const Field& field, double keepout_m,
+                                         const std::vector<motion::Obstacle>& obstacles) {
+    const double m = keepout_m + kLeaveBeyond_m;
+    const double front_x = field.half_length() - field.defense_depth_m - m;
+    const double side_y = 0.5 * field.defense_width_m + m;
+    const double back_x = field.half_length() + field.boundary_m;
+    const auto clear_of = [&](const auto& distance) {
+        return std::all_of(obstacles.begin(), obstacles.end(), [&](const motion::Obstacle& o) {
+            return distance(o) >= o.radius_m + kRobotRadius_m + kFreeWayMargin_m;
+        });
+    };
+    std::optional<Eigen::Vector2d> straight;
+    std::optional<Eigen::Vector2d> free;
+    const auto consider = [&](const Eigen::Vector2d& q) {
+        const double d = (q - p).norm();
+        if (!clear_of([&](const motion::Obstacle& o) { return (o.pos - q).norm(); })) return;
+        if (!free || d < (*free - p).norm()) free = q;
+        if (straight && d >= (*straight - p).norm()) return;
+        if (clear_of([&](const motion::Obstacle& o) { return distance_to_segment(o.pos, p, q); })) straight = q;
+    };
+    for (double y = -side_y; y <= side_y + 1e-9; y += kAreaSampleStep_m) consider({front_x, y});
+    for (double x = front_x; x <= back_x + 1e-9; x += kAreaSampleStep_m) {
+        consider({x, side_y});
+        consider({x, -side_y});
+    }
+    if (straight) return *straight;
+    return free.value_or(field.out_of_their_defense(p, m));
+}
+
 // A skill asks for the kick it wants; the robot gives no more than it can.
 codec::KickRequest within_abilities(codec::KickRequest kick, const RobotAbilities& robot) {
     const double cap = kick.kind == codec::KickKind::Chip ? robot.max_chip_speed_mps : robot.max_kick_speed_mps;
@@ -148,7 +181,7 @@ codec::RobotCommand MotionStage::command(const Situation& s, const world::Robot&
     const double their_keepout_m = kRobotRadius_m + rules.their_defense_margin_m;
     const bool leaving_their_defense = s.field.in_their_defense(me.pos_m, their_keepout_m);
     const Eigen::Vector2d target = leaving_their_defense
-                                       ? s.field.out_of_their_defense(me.pos_m, their_keepout_m + kLeaveBeyond_m)
+                                       ? way_out_of_their_defense(me.pos_m, s.field, their_keepout_m, obstacles)
                                        : intent.target_m;
 
     // The last decimetres to a spot to stand on, in proportion (see settle_velocity).

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 #include "rd/soccer/rules.hpp"
 #include "scene.hpp"
@@ -54,39 +56,55 @@ TEST(MotionStage, ARobotSettlesOnItsSpotInProportion) {
     CHECK(commanded({0.4, 0.0}, false).x() < 0.2);  // farther: the planner's
 }
 
+// The time an ideal robot (it does what it is told) standing at `from` in a STOP takes to
+// leave their defense area's keep-out, heading for `spot`; -1 if not within 2 s. `theirs`
+// stand still. `direction` (when given) checks each command after the first few.
+double time_to_leave(Eigen::Vector2d p, const Eigen::Vector2d& spot, const std::vector<Eigen::Vector2d>& theirs,
+                     const std::function<bool(const Eigen::Vector2d&)>& direction = {}) {
+    const RulesConfig rules_config;
+    const RobotAbilities robot;
+    MotionStage stage;
+    Eigen::Vector2d v{0.0, 0.0};
+    const double dt = robot.period_s;
+    for (int i = 0; i < 125; ++i) {
+        Scene scene;
+        scene.phase(Phase::Stop).ball(0.0, 0.0).ours(1, p.x(), p.y(), 0.0, v.x(), v.y());
+        for (std::size_t k = 0; k < theirs.size(); ++k)
+            scene.theirs(static_cast<std::uint8_t>(k), theirs[k].x(), theirs[k].y());
+        const Situation s = analyse(scene.get());
+        const RobotRules rules = rules_for(s, RoleKind::Other, false, rules_config);
+        CHECK(rules.their_defense_margin_m >= 0.2);
+        if (!s.field.in_their_defense(p, 0.09 + rules.their_defense_margin_m)) return i * dt;
+        Intent in;
+        in.target_m = spot;
+        RobotDebug debug;
+        const auto c = stage.command(s, *s.ours(1), in, rules, robot, rules_config, false, debug);
+        v = {c.vx_mps, c.vy_mps};
+        if (direction && i > 3) CHECK(direction(v));
+        p += v * dt;
+    }
+    return -1.0;
+}
+
 // The game stopped with our robot deep in their defense area's keep-out (it followed its
 // shot; 0.34 m in STOP: robot radius and the rules' margin): it leaves by the nearest
 // edge, 0.39 m to the side, before it heads for its spot 1.3 m beyond the area's front,
 // and is out in well under the stop's 2 s of grace. Planned as if the area were open, the
 // way to the spot crossed 1.1 m of it. An ideal robot that does what it is told.
 TEST(MotionStage, ARobotInTheirDefenseAreaInStopLeavesByTheNearestEdge) {
-    const RulesConfig rules_config;
-    const RobotAbilities robot;
-    MotionStage stage;
-    Eigen::Vector2d p{4.3, -0.95};
-    Eigen::Vector2d v{0.0, 0.0};
-    const Eigen::Vector2d spot{3.0, -0.9};
-    const double dt = robot.period_s;
-    double out_after_s = -1.0;
-    for (int i = 0; i < 125 && out_after_s < 0.0; ++i) {
-        Scene scene;
-        scene.phase(Phase::Stop).ball(0.0, 0.0).ours(1, p.x(), p.y(), 0.0, v.x(), v.y());
-        const Situation s = analyse(scene.get());
-        const RobotRules rules = rules_for(s, RoleKind::Other, false, rules_config);
-        const double keepout = 0.09 + rules.their_defense_margin_m;
-        CHECK(rules.their_defense_margin_m >= 0.2);
-        if (!s.field.in_their_defense(p, keepout)) {
-            out_after_s = i * dt;
-            break;
-        }
-        Intent in;
-        in.target_m = spot;
-        RobotDebug debug;
-        const auto c = stage.command(s, *s.ours(1), in, rules, robot, rules_config, false, debug);
-        v = {c.vx_mps, c.vy_mps};
-        if (i > 3) CHECK(v.y() < -std::fabs(v.x()));  // to the side, not along the area
-        p += v * dt;
-    }
-    CHECK(out_after_s > 0.0);
-    CHECK(out_after_s < 0.8);
+    const double t = time_to_leave({4.3, -0.95}, {3.0, -0.9}, {},
+                                   [](const Eigen::Vector2d& v) { return v.y() < -std::fabs(v.x()); });
+    CHECK(t > 0.0);
+    CHECK(t < 0.8);
+}
+
+// Seed 108: their team stood in front of its defense area in a STOP, our robot among
+// them 8 cm from the area; the nearest point out was taken by one of theirs, so the way
+// there went nowhere and the robot stood inside for 2.3 s. It takes the nearest free one.
+TEST(MotionStage, ARobotPennedInTheirDefenseAreaLeavesByAFreeWay) {
+    const std::vector<Eigen::Vector2d> theirs{{3.266, -0.060}, {3.091, 0.218},  {3.114, 0.044},
+                                              {2.922, 0.081},  {3.433, -0.254}, {3.271, 0.189}};
+    const double t = time_to_leave({3.416, 0.045}, {2.5, 0.0}, theirs);
+    CHECK(t > 0.0);
+    CHECK(t < 1.5);
 }

@@ -17,13 +17,14 @@
 namespace rd::soccer {
 
 struct RulesConfig {
-    double stop_speed_mps = 1.3;           // the rule: 1.5 m/s; the wheel loops overshoot a step by about 3 %
-    double ball_distance_m = 0.65;         // centre to ball in stop / their set plays (rule 0.5 m + robot + margin)
-    double their_defense_margin_m = 0.25;  // to their defense area in stop / free kicks (rule 0.2 m)
-    double defense_margin_m = 0.05;        // a field robot's centre stays this far outside either defense area
-    double placement_corridor_m = 0.65;    // from the line ball -> placement position (rule 0.5 m)
-    double penalty_line_m = 1.1;           // behind the ball at a penalty (rule 1 m)
-    double field_margin_m = -0.15;         // centre may go this far past the field lines (negative: outside)
+    double stop_speed_mps = 1.3;          // the rule: 1.5 m/s; the wheel loops overshoot a step by about 3 %
+    double ball_distance_m = 0.65;        // centre to ball in stop / their set plays (rule 0.5 m + robot + margin)
+    double their_defense_margin_m = 0.3;  // to their defense area in stop / free kicks (rule 0.2 m; a robot
+                                          // braking at a corner of it ran 6 cm past 0.25)
+    double defense_margin_m = 0.05;       // a field robot's centre stays this far outside either defense area
+    double placement_corridor_m = 0.65;   // from the line ball -> placement position (rule 0.5 m)
+    double penalty_line_m = 1.1;          // behind the ball at a penalty (rule 1 m)
+    double field_margin_m = -0.15;        // centre may go this far past the field lines (negative: outside)
 };
 
 // What one robot must keep to this frame.
