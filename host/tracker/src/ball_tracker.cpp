@@ -14,7 +14,8 @@ constexpr double kAtRest_mps = 0.2;        // slower than this before a jump: ki
 constexpr double kPriorDecelSigma = 0.3;   // how little we know the carpet without a model
 constexpr double kModelDecelSigma = 0.05;  // ... with the vision's ball model
 constexpr double kSlidePriorSigma = 1.0;
-constexpr double kKickCone = 0.866;          // cos 30 deg
+constexpr double kKickConeTan = 0.577;       // tan 30 deg: a kick's direction, roughly the robot's facing
+constexpr double kKickHintSigma = 2.0;       // a jump away from a robot this large may be its kick
 constexpr double kKickHeightSigma_m = 0.05;  // a chip's height at its first detection
 constexpr double kFitChi2PerDof = 4.0;       // a flight that fits worse than this is none
 constexpr double kOutlierSigmas = 4.0;
@@ -95,15 +96,20 @@ BallTracker::KickLook BallTracker::kick_look(const Track& track, const Eigen::Ve
     for (const Obstacle& o : robots_) {
         const Eigen::Vector2d out = ball - o.pos_m;
         if (out.norm() >= o.radius_m + ball_radius_m_ + config_.kick_reach_m) continue;
-        // A kicker pushes the ball away from the robot; noise points anywhere.
+        // A kicker pushes the ball away from the robot; noise points anywhere (and turns a
+        // small jump by a kick sideways by up to its own size).
+        const Eigen::Vector2d u = out.normalized();
         const Eigen::Vector2d jump = z - ball;
-        const bool away = jump.dot(out) > kKickCone * jump.norm() * out.norm();
+        const double along = jump.dot(u);
+        const double across = std::abs(jump.x() * u.y() - jump.y() * u.x());
+        const bool away =
+            along > 0.0 && across <= std::max(kKickConeTan * along, kKickHintSigma * config_.meas_sigma_m);
         return away ? KickLook::Away : KickLook::Near;
     }
     return KickLook::No;
 }
 
-void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown) {
+void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown, bool kick) {
     // A new ball: what follows may be a chip (a kick from rest: see process_ground).
     if (!main_) {
         since_kick_.clear();
@@ -114,6 +120,7 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown) {
     BallKinematics k;
     k.pos_m = z;
     double speed_sigma = 1.5;
+    double along_sigma = speed_sigma;  // along the jump: a kick's speed is known less than its line
     if (main_ && t - main_->last_seen_s <= config_.fresh_gap_s && t > main_->last_seen_s) {
         const BallFilter& old = main_->filter;  // predicted to t
         // The prediction, corrected by the miss spread over the time since the last
@@ -127,6 +134,16 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown) {
         // Kicked from rest: no spin yet, it slides. Otherwise the spin is what it was.
         k.spin_vel_mps = from_rest ? Eigen::Vector2d::Zero().eval() : old.kinematics().spin_vel_mps;
         speed_sigma = std::max(1.0, 0.5 * k.vel_mps.norm());
+        along_sigma = speed_sigma;
+        // A robot's kick: its speed is anything from the least that takes the ball from where
+        // it lay to z in time up to the fastest kick; the middle errs least either way until
+        // the next detection tells (on the 90 ms or so before it the estimate moves on).
+        const double bound = kick_speed_bound(z, t);
+        if (from_rest && k.vel_mps.norm() > 0.0 && bound < kMaxKickSpeed_mps &&
+            kick_look(*main_, z) == KickLook::Away) {
+            k.vel_mps *= 0.5 * (bound + kMaxKickSpeed_mps) / k.vel_mps.norm();
+            along_sigma = std::max(speed_sigma, 0.5 * (kMaxKickSpeed_mps - bound));
+        }
     }
     const double sp = config_.meas_sigma_m;
     challenger_ = Track{BallFilter(k, Eigen::Vector4d(sp, sp, speed_sigma, speed_sigma), learnt_roll_decel_,
@@ -135,16 +152,39 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown) {
     // Kicked from rest: the ball leaves along the line from where it lay; only its speed is unknown.
     const double jump = main_ ? (z - main_->filter.pos_m()).norm() : 0.0;
     if (main_ && main_->filter.vel_mps().norm() < kAtRest_mps && jump > 2.0 * sp && k.vel_mps.norm() > 0.0) {
-        // A jump shown at once (away from the robot, or with none near) begins a kick to fit;
-        // one hidden until the next detection agrees is more likely noise at the robot.
-        if (shown) challenger_->kick = kick_ = ++kicks_;
+        // A jump away from the robot, or with none near, begins a kick to fit; one along the
+        // robot is more likely noise there, or its dribbler.
+        if (kick) challenger_->kick = kick_ = ++kicks_;
         const Eigen::Vector2d u = k.vel_mps.normalized();
         const double across = speed_sigma * std::min(1.0, 2.0 * sp / jump) + 0.1;
-        challenger_->filter.set_velocity_covariance(u * u.transpose() * (speed_sigma * speed_sigma) +
+        challenger_->filter.set_velocity_covariance(u * u.transpose() * (along_sigma * along_sigma) +
                                                     (Eigen::Matrix2d::Identity() - u * u.transpose()) *
                                                         (across * across));
     }
     ++stats_.challenges;
+}
+
+Eigen::Vector2d BallTracker::rest_m() const {
+    // The newest detection of the ball lying may show it kicked already (a small first jump).
+    const std::size_t n = rest_seen_.size() >= 3 ? rest_seen_.size() - 1 : rest_seen_.size();
+    if (n == 0) return main_ ? main_->filter.pos_m() : Eigen::Vector2d::Zero().eval();
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < n; ++i) sum += rest_seen_[i].seen_m;
+    return sum / static_cast<double>(n);
+}
+
+double BallTracker::kick_speed_bound(const Eigen::Vector2d& z, double t) const {
+    // The kick came after the last detection that still showed the ball where it lay.
+    const Eigen::Vector2d from = rest_m();
+    const Eigen::Vector2d jump = z - from;
+    if (jump.norm() <= 0.0 || !main_) return 0.0;
+    const Eigen::Vector2d u = jump.normalized();
+    double t_lying = main_->last_seen_s;
+    for (auto s = rest_seen_.rbegin(); s != rest_seen_.rend(); ++s) {
+        t_lying = s->t_s;
+        if ((s->seen_m - from).dot(u) < kKickHintSigma * config_.meas_sigma_m) break;
+    }
+    return t > t_lying ? jump.norm() / (t - t_lying) : 0.0;
 }
 
 HopDamping BallTracker::damping() const {
@@ -354,12 +394,19 @@ std::optional<Eigen::Vector2d> BallTracker::process_ground(const vision::Detecti
         const auto [z, d] = nearest(*main_);
         if (d <= main_->filter.gate_m(t, config_)) {
             const KickLook look = kick_look(*main_, z->pos_m);
-            if (look != KickLook::No && d > main_->filter.sigmas_m(t, config_, config_.kick_gate_sigma)) {
-                challenge(z->pos_m, t, look == KickLook::Away);
+            const bool beyond = d > main_->filter.sigmas_m(t, config_, config_.kick_gate_sigma);
+            // A smaller jump away from the robot can be a kick's first instant: followed
+            // unseen, so that the kick's fit has it when the next detection shows the kick.
+            const bool hint =
+                !challenger_ && look == KickLook::Away && d > main_->filter.sigmas_m(t, config_, kKickHintSigma);
+            if (look != KickLook::No && (beyond || hint)) {
+                challenge(z->pos_m, t, look == KickLook::Away && beyond, look == KickLook::Away);
             } else {
                 // At rest and nothing else going on: a chip would start from here. (A chip seen
-                // by two cameras is two challengers a frame, neither confirmed: it goes on.)
-                if (!challenger_ && main_->filter.vel_mps().norm() < kAtRest_mps) {
+                // by two cameras is two challengers a frame, neither confirmed: it goes on. A
+                // hidden challenger was noise at the robot: what it saw is no kick's.)
+                if ((!challenger_ || (!challenger_->shown && challenger_->kick != 0)) &&
+                    main_->filter.vel_mps().norm() < kAtRest_mps) {
                     since_kick_.clear();
                     resting_ = true;
                     from_rest_ = true;

@@ -15,6 +15,11 @@
 // A ball at rest at a robot may be kicked: there a smaller jump (kick_gate_sigma) is
 // fused as usual but also starts a challenger, shown at once if the jump points away
 // from the robot (as a kick would), else hidden until the next detection agrees with it.
+// A still smaller jump away from the robot (2 sigma) starts a hidden one too: if the next
+// detection shows a kick, the kick's fit has this first instant of it. A kick's challenger
+// starts at the middle of the speeds it can have (from the least that takes the ball from
+// the last detection that showed it lying to this one, up to the fastest kick): until the
+// next detection, which may be 12 ms away, it errs least that way.
 //
 // The decelerations the filters learn outlive the tracks: the carpet stays the same.
 //
@@ -72,10 +77,14 @@ class BallTracker {
     };
     [[nodiscard]] BallWorldModel world() const;
     void fuse(Track& track, const Eigen::Vector2d& z, double t);
-    void challenge(const Eigen::Vector2d& z, double t, bool shown = true);
+    // kick: it may be a kick from rest (fitted as one from its next detection on).
+    void challenge(const Eigen::Vector2d& z, double t, bool shown = true, bool kick = true);
     // A ball at rest at a robot: a jump away from the robot looks like its kick.
     enum class KickLook : std::uint8_t { No, Near, Away };
     [[nodiscard]] KickLook kick_look(const Track& track, const Eigen::Vector2d& z) const;
+    // Where the ball lay, and the least speed a kick from there to z at t can have had.
+    [[nodiscard]] Eigen::Vector2d rest_m() const;
+    [[nodiscard]] double kick_speed_bound(const Eigen::Vector2d& z, double t) const;
     [[nodiscard]] const Track* output() const;
     struct Flight {
         Hop hop;
