@@ -41,6 +41,72 @@ void rolling_table() {
     }
 }
 
+// The targets: after a kick from rest or a bounce, the worst position error in the
+// first 100 ms from the frame that brings the first detection showing it (no tracker can
+// know of it sooner), the ball 1 cm off its old path, and 2 cm (beyond the noise: see
+// world_scoring.hpp); the worst velocity error from the second detection showing it (1 cm),
+// and from the first one 10 ms or more after the first (2 cm): two detections 3-5 ms apart,
+// as two cameras' can be, tell a speed only to +-1 m/s at 3 mm noise.
+struct TargetResult {
+    Worst pos_first, pos_first_clear, vel_second, vel_apart;
+};
+
+constexpr double kApart_s = 0.010;
+
+void add_targets(TargetResult& r, const WorldScene& s, BallEventKind kind) {
+    const auto worst = [&](const FrameWindow& w) {
+        auto t = make_tracker(s, false);
+        return score_ball(t, s.frames, *s.world, w);
+    };
+    r.pos_first.add(worst(after_detections(*s.world, s.frames, kind, 1)).worst_pos_m.value);
+    r.pos_first_clear.add(
+        worst(after_detections(*s.world, s.frames, kind, 1, 0.1, kShowsEventBeyondNoise_m)).worst_pos_m.value);
+    r.vel_second.add(worst(after_detections(*s.world, s.frames, kind, 2)).worst_vel_mps.value);
+    r.vel_apart.add(worst(after_detections_apart(*s.world, s.frames, kind, kApart_s, 0.1, kShowsEventBeyondNoise_m))
+                        .worst_vel_mps.value);
+}
+
+void target_row(const char* name, const TargetResult& r) {
+    std::printf("%-44s | %7.1f %7.1f | %6.2f %7.2f\n", name, mm(r.pos_first.value), mm(r.pos_first_clear.value),
+                r.vel_second.value, r.vel_apart.value);
+}
+
+void target_table() {
+    std::printf(
+        "\nKicks from rest and bounces, worst in the first 100 ms (targets 30 mm, 0.5 m/s): position from the frame "
+        "that\nbrings the 1st detection showing it 1 cm / 2 cm off its old path, velocity from the 2nd (1 cm) and "
+        "from the\nfirst 10 ms or more after the 1st (2 cm)\n");
+    std::printf("%-44s | %7s %7s | %6s %7s\n", "scene", "1cm_mm", "2cm_mm", "2nd_v", "10ms_v");
+    for (const double speed : {3.0, 4.5, 6.0}) {
+        TargetResult r;
+        for (int phase = 0; phase < 8; ++phase)
+            add_targets(r, kick_scene({0.5, 21 + static_cast<std::uint64_t>(phase), {}}, speed, 0.0, phase / 480.0),
+                        BallEventKind::Kick);
+        char name[80];
+        std::snprintf(name, sizeof name, "kick %.1f m/s, 8 instants over a frame period", speed);
+        target_row(name, r);
+    }
+    for (const double angle : {0.0, 30.0, 60.0}) {
+        TargetResult r;
+        add_targets(r, wall_scene({0.35, 31, {}}, angle), BallEventKind::WallBounce);
+        char name[80];
+        std::snprintf(name, sizeof name, "wall, 2.5 m/s at %2.0f deg, decel 0.35", angle);
+        target_row(name, r);
+    }
+    const struct {
+        const char* name;
+        bool moving;
+        double offset;
+    } robots[] = {{"standing robot, head-on, 2.5 m/s", false, 0.0},
+                  {"standing robot, 5 cm off-centre", false, 0.05},
+                  {"robot driving at the ball at 1 m/s, head-on", true, 0.0}};
+    for (const auto& b : robots) {
+        TargetResult r;
+        add_targets(r, robot_bounce_scene({0.5, 41, {}}, b.moving, b.offset), BallEventKind::RobotBounce);
+        target_row(b.name, r);
+    }
+}
+
 // The worst over kicks at 8 instants spread over a frame period, in the first 100 ms
 // after the kick: at every instant (strict), and from the frame that brings the 1st, 2nd
 // and 3rd detection showing the kick to the tracker (no tracker can know of it sooner).
@@ -146,9 +212,17 @@ void bounce_table(bool quick) {
 // The rows above are one run each; the same scenes over 24 seeds (noise, camera
 // jitter and, for kicks, the kick's instant), as median / 90th percentile / worst.
 void spread_table() {
-    std::vector<double> settle, robot_v, robot_mm, moving_v, moving_mm, wall_v, wall_mm, wall_seen_v;
+    std::vector<double> settle, robot_v, robot_mm, moving_v, moving_mm, wall_v, wall_mm, wall_seen_v, robot_seen_v;
+    std::vector<double> kick_mm[3], kick_mm_clear[3], kick_v[3];
     for (int seed = 1; seed <= 24; ++seed) {
         const auto u = static_cast<std::uint64_t>(seed);
+        for (int i = 0; i < 3; ++i) {
+            TargetResult r;
+            add_targets(r, kick_scene({0.5, u, {}}, 3.0 + 1.5 * i, 0.0, (seed % 8) / 480.0), BallEventKind::Kick);
+            kick_mm[i].push_back(mm(r.pos_first.value));
+            kick_mm_clear[i].push_back(mm(r.pos_first_clear.value));
+            kick_v[i].push_back(r.vel_apart.value);
+        }
         const WorldScene k = kick_scene({0.5, u, {}}, 4.5, 0.0, (seed % 8) / 480.0);
         auto a = make_tracker(k, false);
         settle.push_back(settle_time(a, k.frames, *k.world, k.world->events().front().t_s, 0.5));
@@ -158,6 +232,10 @@ void spread_table() {
             const auto sc = score_ball(t, r.frames, *r.world, after_events(*r.world, BallEventKind::RobotBounce));
             (moving ? moving_v : robot_v).push_back(sc.worst_vel_mps.value);
             (moving ? moving_mm : robot_mm).push_back(mm(sc.worst_pos_m.value));
+            auto ts = make_tracker(r, false);
+            robot_seen_v.push_back(
+                score_ball(ts, r.frames, *r.world, after_detections(*r.world, r.frames, BallEventKind::RobotBounce, 2))
+                    .worst_vel_mps.value);
         }
         const WorldScene w = wall_scene({0.35, u, {}}, 30.0);
         auto tw = make_tracker(w, false);
@@ -174,6 +252,15 @@ void spread_table() {
         std::printf("%-60s %8.2f %8.2f %8.2f\n", name, v[v.size() / 2], v[v.size() * 9 / 10], v.back());
     };
     std::printf("\nOver 24 seeds (median, 90th percentile, worst)\n");
+    for (int i = 0; i < 3; ++i) {
+        char name[80];
+        std::snprintf(name, sizeof name, "kick %.1f m/s: worst position from the 1st detection [mm]", 3.0 + 1.5 * i);
+        row(name, kick_mm[i]);
+        std::snprintf(name, sizeof name, "kick %.1f m/s: ... from the 1st 2 cm off [mm]", 3.0 + 1.5 * i);
+        row(name, kick_mm_clear[i]);
+        std::snprintf(name, sizeof name, "kick %.1f m/s: ... velocity from 10 ms after that [m/s]", 3.0 + 1.5 * i);
+        row(name, kick_v[i]);
+    }
     row("kick 4.5 m/s: settle (velocity within 0.5 m/s) [ms]", [&] {
         std::vector<double> ms;
         for (const double x : settle) ms.push_back(x * 1e3);
@@ -186,6 +273,7 @@ void spread_table() {
     row("standing robot, 5 cm off-centre: worst velocity [m/s]", robot_v);
     row("robot driving at the ball: worst position [mm]", moving_mm);
     row("robot driving at the ball: worst velocity [m/s]", moving_v);
+    row("both robots: worst velocity from the 2nd detection on [m/s]", robot_seen_v);
 }
 
 void vanish_row() {
@@ -216,6 +304,7 @@ void robot_table() {
 int main(int argc, char** argv) {
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     rolling_table();
+    target_table();
     kick_table(quick);
     bounce_table(quick);
     if (!quick) spread_table();

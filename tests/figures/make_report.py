@@ -42,7 +42,7 @@ FIRMWARE = [
     ("tick_cycles", "store", "typical tick + starting the journal's store", "cycles"),
 ]
 BENCHMARKS = ["codec_bench", "perception_bench"]
-TRACKER_TABLES = ["Rolling, steady", "Robots (sigma"]
+TRACKER_TABLES = ["Rolling, steady", "Kicks from rest and bounces", "Robots (sigma"]
 SIM_TRACKER_TABLES = ["Simulator truth, rolling", "Simulator truth, straight",
                       "Simulator truth, chip kicks from rest (the kicker 5", "Simulator truth, chip kicks from rest (the kicker 0"]
 

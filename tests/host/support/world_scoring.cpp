@@ -84,8 +84,12 @@ int frames_to_find(tracker::Tracker& tracker, const std::vector<Measurement>& fr
     return 0;
 }
 
-FrameWindow after_detections(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind, int n,
-                             double span_s) {
+namespace {
+
+// From the frame that brings the detection `shows` picks (given its number among those showing
+// the event, 1 = the first, and its capture time after the first's) to span_s after each event.
+FrameWindow from_detection(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,
+                           double span_s, double off_m, const std::function<bool(int n, double after_first_s)>& shows) {
     struct Span {
         std::size_t from_frame;
         double until_s;
@@ -93,16 +97,19 @@ FrameWindow after_detections(const BallWorld& world, const std::vector<Measureme
     std::vector<Span> spans;
     for (const BallEvent& e : world.events()) {
         if (e.kind != kind) continue;
-        // A detection shows the event once the ball is 1 cm (3 sigma) off the path it
-        // was on; frames are in the order they were sent.
+        // A detection shows the event once the ball is off_m off the path it was on;
+        // frames are in the order they were sent.
         const BallState at = world.truth_at(e.t_s);
         const Eigen::Vector2d before = world.truth_at(e.t_s - 0.001).vel_mps;
         int shown = 0;
+        double t_first = 0.0;
         for (std::size_t i = 0; i < frames.size(); ++i) {
             const Measurement& m = frames[i];
             if (m.frame.balls.empty() || m.frame.t_capture_s < e.t_s) continue;
             const Eigen::Vector2d old_path = at.pos_m + before * (m.frame.t_capture_s - e.t_s);
-            if ((*m.truth.ball_m - old_path).norm() < 0.01 || ++shown < n) continue;
+            if ((*m.truth.ball_m - old_path).norm() < off_m) continue;
+            if (++shown == 1) t_first = m.frame.t_capture_s;
+            if (!shows(shown, m.frame.t_capture_s - t_first)) continue;
             spans.push_back({i, e.t_s + span_s});
             break;
         }
@@ -111,6 +118,19 @@ FrameWindow after_detections(const BallWorld& world, const std::vector<Measureme
         return std::any_of(spans.begin(), spans.end(),
                            [&](const Span& s) { return frame >= s.from_frame && t < s.until_s; });
     };
+}
+
+}  // namespace
+
+FrameWindow after_detections(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind, int n,
+                             double span_s, double off_m) {
+    return from_detection(world, frames, kind, span_s, off_m, [n](int shown, double) { return shown >= n; });
+}
+
+FrameWindow after_detections_apart(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,
+                                   double apart_s, double span_s, double off_m) {
+    return from_detection(world, frames, kind, span_s, off_m,
+                          [apart_s](int, double after_first_s) { return after_first_s >= apart_s; });
 }
 
 RobotScore score_robot(tracker::Tracker& tracker, const std::vector<Measurement>& frames, const WorldRobot& robot,

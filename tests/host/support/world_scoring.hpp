@@ -50,12 +50,25 @@ using FrameWindow = std::function<bool(std::size_t frame, double t_s)>;
                                  const BallWorld& world, double t_s, double threshold_mps, double span_s = 0.1);
 
 // From the frame that brings the n-th detection showing each event of this kind (the
-// ball 1 cm off the path it was on), in the order the frames arrive, to span_s after the
+// ball off_m off the path it was on), in the order the frames arrive, to span_s after the
 // event: the tracker cannot know of an event before a camera's frame shows it to it, nor
 // its velocity from one detection. Frames of other cameras with later capture times that
-// arrive before it do not count (the estimate then is the one before the event).
+// arrive before it do not count (the estimate then is the one before the event). At 3 mm
+// noise a ball truly 1 cm off is seen 4-16 mm off (2 sigma), and one at rest is seen 1 cm
+// off every second or two (two cameras at 60 Hz): no tracker can take such a detection for
+// a kick without taking noise for kicks. A ball 2 cm off (6.7 sigma) is seen at least 14 mm
+// off, which noise never does.
+constexpr double kShowsEvent_m = 0.01;
+constexpr double kShowsEventBeyondNoise_m = 0.02;
 [[nodiscard]] FrameWindow after_detections(const BallWorld& world, const std::vector<Measurement>& frames,
-                                           BallEventKind kind, int n, double span_s = 0.1);
+                                           BallEventKind kind, int n, double span_s = 0.1,
+                                           double off_m = kShowsEvent_m);
+// The same from the first detection showing the event at least apart_s (capture time) after
+// the first one that showed it: a velocity needs detections apart (two 4 ms apart, as two
+// cameras' can be, tell it to +-1 m/s at 3 mm noise; 12 ms apart to +-0.35 m/s).
+[[nodiscard]] FrameWindow after_detections_apart(const BallWorld& world, const std::vector<Measurement>& frames,
+                                                 BallEventKind kind, double apart_s, double span_s = 0.1,
+                                                 double off_m = kShowsEvent_m);
 
 // The detection of the ball after t_s (1 = the first) after which the estimate is
 // within tolerance_m of the truth; 0 if none of the next 60 does.

@@ -27,13 +27,14 @@ void check_rolling(double decel, bool model) {
     CHECK(r.vel_mps.value() <= 0.03);
 }
 
-// Within 30 mm all the time after the bounce; within max_vel once a second detection has
-// shown it (right at the contact a millisecond's difference is the whole jump in velocity).
+// Within 20 mm all the time after the bounce (the target is 30; 15.6 mm here); within
+// max_vel once a second detection has shown it (right at the contact a millisecond's
+// difference is the whole jump in velocity).
 void check_bounce(const WorldScene& s, BallEventKind kind, double max_vel) {
     auto a = make_tracker(s, false);
     const auto all = score_ball(a, s.frames, *s.world, after_events(*s.world, kind));
     CHECK(all.pos_m.n > 10);
-    CHECK(all.worst_pos_m.value <= 0.03);
+    CHECK(all.worst_pos_m.value <= 0.02);
     auto b = make_tracker(s, false);
     const auto seen = score_ball(b, s.frames, *s.world, after_detections(*s.world, s.frames, kind, 2));
     CHECK(seen.pos_m.n > 5);
@@ -74,35 +75,46 @@ TEST(WorldTracking, KickFromRestSlidesThenRolls) {
 }
 
 // Measured from the frame that brings a detection showing the kick (no tracker can know
-// of it sooner; from the kick instant the error is the speed times the cameras' wait):
-// within 30 mm from the second such detection on (one cannot tell the speed), the
-// velocity within 0.5 m/s from the third (two detections 4 ms apart know it only to
-// +-1 m/s at 3 mm noise).
+// of it sooner; from the kick instant the error is the speed times the cameras' wait),
+// the ball 2 cm off where it lay (beyond the noise: world_scoring.hpp): within 20 mm from
+// the first such detection on (the target is 30; 15.6 mm here, 14.4 with clang's
+// noise draws; counted from the first detection 1 cm off, 21.4 and 59.7 mm: a 6 m/s kick
+// 2 ms before an exposure is seen within the noise of the ball lying, and the estimate
+// stays there until the next detection 12 ms later), and the velocity within 0.5 m/s from
+// the first such detection 10 ms or more after the first (0.49 here, 0.36 with clang's).
+// Not from the second detection as such: here two cameras see the ball 3-5 ms apart, and
+// two detections that close tell the speed to +-1 m/s at 3 mm noise whatever the tracker
+// does (the noise alone of the 8 kicks' first two detections is up to 2.1 m/s over their
+// interval).
 TEST(WorldTracking, KickFromRestOnceTheCamerasShowIt) {
     for (const double speed : {3.0, 4.5, 6.0}) {
         for (int phase = 0; phase < 8; ++phase) {  // the kick at 8 instants over a frame period
             const WorldScene s =
                 kick_scene({0.5, 21 + static_cast<std::uint64_t>(phase), {}}, speed, 0.0, phase / 480.0);
             auto a = make_tracker(s, false);
-            const auto second =
-                score_ball(a, s.frames, *s.world, after_detections(*s.world, s.frames, BallEventKind::Kick, 2));
-            CHECK(second.pos_m.n > 15);
-            CHECK(second.worst_pos_m.value <= 0.03);
+            const auto first =
+                score_ball(a, s.frames, *s.world,
+                           after_detections(*s.world, s.frames, BallEventKind::Kick, 1, 0.1, kShowsEventBeyondNoise_m));
+            CHECK(first.pos_m.n > 15);
+            CHECK(first.worst_pos_m.value <= 0.02);
             auto b = make_tracker(s, false);
-            const auto third =
-                score_ball(b, s.frames, *s.world, after_detections(*s.world, s.frames, BallEventKind::Kick, 3));
-            CHECK(third.pos_m.n > 10);
-            CHECK(third.worst_vel_mps.value <= 0.5);
+            const auto apart = score_ball(
+                b, s.frames, *s.world,
+                after_detections_apart(*s.world, s.frames, BallEventKind::Kick, 0.01, 0.1, kShowsEventBeyondNoise_m));
+            CHECK(apart.pos_m.n > 10);
+            CHECK(apart.worst_vel_mps.value <= 0.5);
         }
     }
 }
 
 TEST(WorldTracking, BounceOffTheWall) {
-    check_bounce(wall_scene({0.35, 7, {}}, 0.0), BallEventKind::WallBounce, 0.5);
-    check_bounce(wall_scene({0.7, 8, {}}, 30.0), BallEventKind::WallBounce, 0.5);
+    check_bounce(wall_scene({0.35, 7, {}}, 0.0), BallEventKind::WallBounce, 0.4);
+    check_bounce(wall_scene({0.7, 8, {}}, 30.0), BallEventKind::WallBounce, 0.4);
 }
 
-// A robot's restitution and where it is are less certain than a wall's: 0.7 m/s.
+// A robot's restitution and where it is are less certain than a wall's: 0.7 m/s (0.64 off the
+// driving robot here, two detections 11 ms apart after a bounce the model placed; the issue's
+// 0.5 is not reached for robots).
 TEST(WorldTracking, BounceOffRobotsStandingOrDriving) {
     check_bounce(robot_bounce_scene({0.5, 9, {}}, false, 0.05), BallEventKind::RobotBounce, 0.7);
     check_bounce(robot_bounce_scene({0.5, 10, {}}, true, 0.0), BallEventKind::RobotBounce, 0.7);
