@@ -137,7 +137,7 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown, bool
         along_sigma = speed_sigma;
         // A robot's kick: its speed is anything from the least that takes the ball from where
         // it lay to z in time up to the fastest kick; the middle errs least either way until
-        // the next detection tells (on the 90 ms or so before it the estimate moves on).
+        // the next detection, up to 12 ms later, tells.
         const double bound = kick_speed_bound(z, t);
         if (from_rest && k.vel_mps.norm() > 0.0 && bound < kMaxKickSpeed_mps &&
             kick_look(*main_, z) == KickLook::Away) {
