@@ -214,6 +214,10 @@ void bounce_table(bool quick) {
 void spread_table() {
     std::vector<double> settle, robot_v, robot_mm, moving_v, moving_mm, wall_v, wall_mm, wall_seen_v, robot_seen_v;
     std::vector<double> kick_mm[3], kick_mm_clear[3], kick_v[3];
+    struct {
+        int n = 0, fast = 0;
+        double fastest_mps = 0.0;
+    } lying;
     for (int seed = 1; seed <= 24; ++seed) {
         const auto u = static_cast<std::uint64_t>(seed);
         for (int i = 0; i < 3; ++i) {
@@ -226,6 +230,16 @@ void spread_table() {
         const WorldScene k = kick_scene({0.5, u, {}}, 4.5, 0.0, (seed % 8) / 480.0);
         auto a = make_tracker(k, false);
         settle.push_back(settle_time(a, k.frames, *k.world, k.world->events().front().t_s, 0.5));
+        // Before the kick: noise at the robot taken for a kick shows a speed for a frame.
+        auto l = make_tracker(k, false);
+        for (const Measurement& m : k.frames) {
+            l.process(m.frame);
+            const auto e = l.estimates().ball;
+            if (l.latest_s() < 0.2 || l.latest_s() >= k.world->events().front().t_s || !e) continue;
+            ++lying.n;
+            if (e->vel_mps.norm() > 0.5) ++lying.fast;
+            lying.fastest_mps = std::max(lying.fastest_mps, e->vel_mps.norm());
+        }
         for (const bool moving : {false, true}) {
             const WorldScene r = robot_bounce_scene({0.5, u, {}}, moving, moving ? 0.0 : 0.05);
             auto t = make_tracker(r, false);
@@ -274,6 +288,9 @@ void spread_table() {
     row("robot driving at the ball: worst position [mm]", moving_mm);
     row("robot driving at the ball: worst velocity [m/s]", moving_v);
     row("both robots: worst velocity from the 2nd detection on [m/s]", robot_seen_v);
+    std::printf(
+        "ball lying at a robot, 0.2 s to the kick: %d of %d estimates faster than 0.5 m/s, the fastest %.2f m/s\n",
+        lying.fast, lying.n, lying.fastest_mps);
 }
 
 void vanish_row() {
