@@ -42,14 +42,32 @@ btScalar s(double v) { return static_cast<btScalar>(v); }
 
 }  // namespace
 
+// Bullet's world, spared work whose result nobody reads: to find the bodies that sweep
+// (continuous collision detection) Bullet predicts every body's motion, then integrates
+// them all anyway; only the ball sweeps.
+class FieldWorld final : public btDiscreteDynamicsWorld {
+   public:
+    using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+    void set_sweeping(btRigidBody* body) { sweeping_ = body; }
+
+   protected:
+    void createPredictiveContacts(btScalar h) override {
+        releasePredictiveContacts();
+        if (sweeping_ != nullptr) createPredictiveContactsInternal(&sweeping_, 1, h);
+    }
+
+   private:
+    btRigidBody* sweeping_ = nullptr;
+};
+
 struct Physics::Bullet {
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher{&config};
-    btAxisSweep3 broadphase{btVector3(-20, -20, -5), btVector3(20, 20, 10), 64};  // few bodies in a known box
+    // Few bodies in a known box; no ray casts, so no tree kept for them beside the sweep.
+    btAxisSweep3 broadphase{btVector3(-20, -20, -5), btVector3(20, 20, 10), 64, nullptr, true};
     btSequentialImpulseConstraintSolver solver;
-    btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+    FieldWorld world{&dispatcher, &broadphase, &solver, &config};
     std::vector<std::unique_ptr<btCollisionShape>> shapes;
-    std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
     std::vector<std::unique_ptr<btRigidBody>> statics;
     std::vector<std::unique_ptr<btRigidBody>> robots;
     std::unique_ptr<btRigidBody> ball;
@@ -63,6 +81,9 @@ struct Physics::Bullet {
         info.m_friction = s(friction);
         auto body = std::make_unique<btRigidBody>(info);
         world.addRigidBody(body.get(), group, mask);
+        // Bullet keeps a static body asleep and, told to update only awake ones' bounding
+        // boxes, computes this one's just here: as each step would, with the contact margin.
+        world.updateSingleAabb(body.get());
         shapes.push_back(std::move(shape));
         statics.push_back(std::move(body));
         return *statics.back();
@@ -76,6 +97,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     : field_(field), body_(body), ball_params_(ball), bullet_(std::make_unique<Bullet>()) {
     auto& b = *bullet_;
     b.world.setGravity(btVector3(0, 0, s(-9.81)));
+    b.world.setForceUpdateAllAabbs(false);
     // The floor: the ball's friction with it is modelled by hand (apply_ball_floor).
     b.add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btVector3(0, 0, 0),
                  ball.floor_restitution, 0.0, kFloor, kBall);
@@ -108,10 +130,11 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     auto hull = robot_hull(body);
     btVector3 inertia(0, 0, s(body.yaw_inertia_kgm2));
     for (std::size_t i = 0; i < robots; ++i) {
-        auto& ms = b.motion_states.emplace_back(std::make_unique<btDefaultMotionState>(
-            btTransform(btQuaternion::getIdentity(),
-                        btVector3(s(-10.0 - static_cast<double>(i)), 0, s(0.5 * body.height_m + 0.002)))));
-        btRigidBody::btRigidBodyConstructionInfo info(s(body.mass_kg), ms.get(), hull.get(), inertia);
+        // No motion states: the states are read from the bodies (Bullet would interpolate
+        // copies of them for a renderer every step).
+        btRigidBody::btRigidBodyConstructionInfo info(s(body.mass_kg), nullptr, hull.get(), inertia);
+        info.m_startWorldTransform.setOrigin(
+            btVector3(s(-10.0 - static_cast<double>(i)), 0, s(0.5 * body.height_m + 0.002)));
         info.m_restitution = s(ball.robot_restitution);
         info.m_friction = s(0.3);
         auto r = std::make_unique<btRigidBody>(info);
@@ -127,9 +150,8 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
 
     auto sphere = std::make_unique<btSphereShape>(s(ball.radius_m));
     btVector3 ball_inertia(0, 0, 0);
-    auto& bms = b.motion_states.emplace_back(std::make_unique<btDefaultMotionState>(
-        btTransform(btQuaternion::getIdentity(), btVector3(0, 0, s(ball.radius_m)))));
-    btRigidBody::btRigidBodyConstructionInfo binfo(s(ball.mass_kg), bms.get(), sphere.get(), ball_inertia);
+    btRigidBody::btRigidBodyConstructionInfo binfo(s(ball.mass_kg), nullptr, sphere.get(), ball_inertia);
+    binfo.m_startWorldTransform.setOrigin(btVector3(0, 0, s(ball.radius_m)));
     binfo.m_restitution = 1.0;  // the other body's restitution decides (Bullet multiplies them)
     binfo.m_friction = 0.0;
     b.ball = std::make_unique<btRigidBody>(binfo);
@@ -138,6 +160,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     b.ball->setCcdMotionThreshold(s(0.5 * ball.radius_m));
     b.ball->setCcdSweptSphereRadius(s(0.8 * ball.radius_m));
     b.world.addRigidBody(b.ball.get(), kBall, kFloor | kStatic | kRobot);
+    b.world.set_sweeping(b.ball.get());
     b.shapes.push_back(std::move(sphere));
     for (std::size_t i = 0; i < robots; ++i) robot_states_.push_back(read_robot(i));
 }
@@ -156,7 +179,6 @@ void Physics::place_robot(std::size_t i, const Eigen::Vector2d& pos_m, double th
     btTransform tf(btQuaternion(btVector3(0, 0, 1), s(theta_rad)),
                    btVector3(s(pos_m.x()), s(pos_m.y()), s(0.5 * body_.height_m + 0.002)));
     r.setWorldTransform(tf);
-    r.getMotionState()->setWorldTransform(tf);
     r.setLinearVelocity(btVector3(0, 0, 0));
     r.setAngularVelocity(btVector3(0, 0, 0));
     r.clearForces();
@@ -175,7 +197,6 @@ void Physics::place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& ve
     const double z = std::max(pos_m.z(), ball_params_.radius_m);
     btTransform tf(btQuaternion::getIdentity(), btVector3(s(pos_m.x()), s(pos_m.y()), s(z)));
     ball.setWorldTransform(tf);
-    ball.getMotionState()->setWorldTransform(tf);
     ball.clearForces();
     kick_ball(vel_mps);
     if (rolling) switch_speed_mps_ = vel_mps.head<2>().norm();
