@@ -119,12 +119,17 @@ void DriveModel::solve_contacts(const std::array<float, kWheels>& rhs) {
     }
     forces_.slipping = 0;
     if (within) return;
-    // Some wheel would need more than the floor gives: projected Gauss-Seidel from there.
-    for (int iteration = 0; iteration < kSolverIterations; ++iteration) {
+    // Some wheel would need more than the floor gives: projected Gauss-Seidel from there,
+    // until a sweep changes no push (every later sweep would repeat it exactly).
+    bool changed = true;
+    for (int iteration = 0; changed && iteration < kSolverIterations; ++iteration) {
+        changed = false;
         for (std::size_t i = 0; i < kWheels; ++i) {
             float residual = rhs[i] - own_[i] * f[i];
             for (std::size_t j = 0; j < kWheels; ++j) residual -= coupling_[i][j] * f[j];
-            f[i] = std::clamp(f[i] + residual * diagonal_inverse_[i], -max_push_N_, max_push_N_);
+            const float next = std::clamp(f[i] + residual * diagonal_inverse_[i], -max_push_N_, max_push_N_);
+            changed = changed || next != f[i];
+            f[i] = next;
         }
     }
     for (std::size_t i = 0; i < kWheels; ++i)
