@@ -7,12 +7,11 @@
 #include <optional>
 #include <vector>
 
+#include "robot_hull.hpp"
+
 namespace rd::sim {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr int kHullPointsPerRing = 20;
 
 // Who may touch whom: the floor carries only the ball (robots glide 2 mm above it on
 // their wheels' forces), so Bullet never tests robots against the floor.
@@ -20,23 +19,6 @@ constexpr int kFloor = 1;
 constexpr int kStatic = 2;
 constexpr int kRobot = 4;
 constexpr int kBall = 8;
-
-// The robot's hull: a 178 mm circle cut by the flat front, at the floor and the top.
-std::unique_ptr<btConvexHullShape> robot_hull(const RobotBody& b) {
-    auto hull = std::make_unique<btConvexHullShape>();
-    const double front_half_angle = std::acos(b.front_m / b.radius_m);
-    for (const double z : {-0.5 * b.height_m, 0.5 * b.height_m}) {
-        for (int k = 0; k < kHullPointsPerRing; ++k) {
-            const double a = front_half_angle + (2.0 * kPi - 2.0 * front_half_angle) * k / (kHullPointsPerRing - 1);
-            hull->addPoint(btVector3(static_cast<btScalar>(b.radius_m * std::cos(a)),
-                                     static_cast<btScalar>(b.radius_m * std::sin(a)), static_cast<btScalar>(z)),
-                           false);
-        }
-    }
-    hull->setMargin(0.002f);  // Bullet adds its margin around a hull: 4 cm by default
-    hull->recalcLocalAabb();
-    return hull;
-}
 
 btScalar s(double v) { return static_cast<btScalar>(v); }
 
@@ -127,7 +109,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     }
 
     // Robots: in the plane (no tipping, no falling), off the floor by 2 mm.
-    auto hull = robot_hull(body);
+    auto hull = std::make_unique<RobotHull>(body);
     btVector3 inertia(0, 0, s(body.yaw_inertia_kgm2));
     for (std::size_t i = 0; i < robots; ++i) {
         // No motion states: the states are read from the bodies (Bullet would interpolate
