@@ -172,43 +172,51 @@ const std::vector<TruthRobot>& Match::truth() {
 }
 
 Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
-    std::array<std::size_t, 2> count{};
-    auto send_all = [&](const OutgoingPacket& p, std::array<std::vector<UdpSender>, 2>& to,
-                        std::vector<UdpSender>& publish) -> Result<Ok, MatchError> {
-        for (std::size_t t = 0; t < 2; ++t) {
-            for (UdpSender& u : to[t]) {
-                if (auto s = u.send(p.bytes); !s) return fail(MatchError::Run, s.message());
-                ++count[t];
-            }
-        }
-        for (UdpSender& u : publish) (void)u.send(p.bytes);  // nobody listening is no error
-        return Ok{};
-    };
     std::size_t due = 0;
     while (due < vision_pending_.size() && vision_pending_[due].deliver_ns <= now_ns) ++due;
     // Before the teams read it: a step asked for while they do is for the next frame.
     if (due > 0 && control_ != nullptr) control_->on_frame();
-    for (std::size_t i = 0; i < due; ++i)
-        if (auto s = send_all(vision_pending_[i], vision_out_, publish_vision_); !s) return s;
-    vision_pending_.erase(vision_pending_.begin(), vision_pending_.begin() + static_cast<std::ptrdiff_t>(due));
+    vision_due_.clear();
+    for (std::size_t i = 0; i < due; ++i) vision_due_.emplace_back(vision_pending_[i].bytes);
+    referee_due_.clear();
     if (gc_->message_due(now_ns)) {
-        const OutgoingPacket p{now_ns, gc_->message(now_ns)};
-        if (auto s = send_all(p, referee_out_, publish_referee_); !s) return s;
+        referee_message_ = gc_->message(now_ns);
+        referee_due_.emplace_back(referee_message_);
     }
-    if (count[0] + count[1] == 0) return Ok{};
-    const auto start = std::chrono::steady_clock::now();
-    std::array<Result<Ok, TeamError>, 2> received{Ok{}, Ok{}};
-    const auto receive = [&](std::size_t t) {
-        if (teams_[t]) received[t] = teams_[t]->receive(count[t]);
+    // Each team's datagrams (a frame's camera packets in one system call), then its loop
+    // takes exactly those: with two threads, each team's sending too is on its own.
+    std::array<std::size_t, 2> count{};
+    std::array<Result<Ok, MatchError>, 2> received{Ok{}, Ok{}};
+    const auto send_and_receive = [&](std::size_t t) {
+        for (auto [to, batch] :
+             {std::pair{&vision_out_[t], &vision_due_}, std::pair{&referee_out_[t], &referee_due_}}) {
+            if (batch->empty()) continue;
+            for (UdpSender& u : *to) {
+                if (auto s = u.send(*batch); !s) {
+                    received[t] = fail(MatchError::Run, s.message());
+                    return;
+                }
+                count[t] += batch->size();
+            }
+        }
+        if (!teams_[t] || count[t] == 0) return;
+        if (auto r = teams_[t]->receive(count[t]); !r) received[t] = fail(MatchError::Run, r.message());
     };
-    if (side_ && count[0] > 0 && count[1] > 0) {
-        side_->run_beside([&] { receive(1); }, [&] { receive(0); });
+    const auto start = std::chrono::steady_clock::now();
+    const bool both = teams_[0] && teams_[1] && (due > 0 || !referee_due_.empty());
+    if (side_ && both) {
+        side_->run_beside([&] { send_and_receive(1); }, [&] { send_and_receive(0); });
     } else {
-        receive(0);
-        receive(1);
+        send_and_receive(0);
+        send_and_receive(1);
     }
+    // Other programs listening (nobody listening is no error).
+    for (UdpSender& u : publish_vision_) (void)u.send(vision_due_);
+    for (UdpSender& u : publish_referee_) (void)u.send(referee_due_);
+    vision_pending_.erase(vision_pending_.begin(), vision_pending_.begin() + static_cast<std::ptrdiff_t>(due));
     for (const auto& r : received)
-        if (!r) return fail(MatchError::Run, r.message());
+        if (!r) return r;
+    if (count[0] + count[1] == 0) return Ok{};
     host_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (due > 0) ++frames_;
     return Ok{};

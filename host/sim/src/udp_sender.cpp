@@ -3,8 +3,11 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <utility>
@@ -52,14 +55,44 @@ UdpSender::~UdpSender() {
     if (fd_ >= 0) ::close(fd_);
 }
 
-Result<Ok, SendError> UdpSender::send(std::span<const std::uint8_t> bytes) {
+sockaddr_in UdpSender::destination() const {
     sockaddr_in to{};
     to.sin_family = AF_INET;
     to.sin_addr.s_addr = address_;
     to.sin_port = port_;
+    return to;
+}
+
+Result<Ok, SendError> UdpSender::send(std::span<const std::uint8_t> bytes) {
+    const sockaddr_in to = destination();
     const ssize_t n = ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
     if (n < 0 || static_cast<std::size_t>(n) != bytes.size())
         return fail(SendError::Send, std::string("sendto: ") + std::strerror(errno));
+    return Ok{};
+}
+
+Result<Ok, SendError> UdpSender::send(std::span<const std::span<const std::uint8_t>> datagrams) {
+    constexpr std::size_t kBatch = 16;
+    sockaddr_in to = destination();
+    std::array<iovec, kBatch> iov{};
+    std::array<mmsghdr, kBatch> msgs{};
+    for (std::size_t first = 0; first < datagrams.size();) {
+        const std::size_t n = std::min(kBatch, datagrams.size() - first);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto bytes = datagrams[first + i];
+            iov[i] = {const_cast<std::uint8_t*>(bytes.data()), bytes.size()};  // sendmmsg only reads it
+            msgs[i] = {};
+            msgs[i].msg_hdr.msg_name = &to;
+            msgs[i].msg_hdr.msg_namelen = sizeof to;
+            msgs[i].msg_hdr.msg_iov = &iov[i];
+            msgs[i].msg_hdr.msg_iovlen = 1;
+        }
+        const int sent = ::sendmmsg(fd_, msgs.data(), static_cast<unsigned>(n), 0);
+        if (sent <= 0) return fail(SendError::Send, std::string("sendmmsg: ") + std::strerror(errno));
+        for (std::size_t i = 0; i < static_cast<std::size_t>(sent); ++i)
+            if (msgs[i].msg_len != iov[i].iov_len) return fail(SendError::Send, "sendmmsg: a datagram cut short");
+        first += static_cast<std::size_t>(sent);
+    }
     return Ok{};
 }
 

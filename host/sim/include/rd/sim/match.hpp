@@ -160,6 +160,10 @@ class Match {
     std::vector<UdpSender> publish_vision_;
     std::vector<UdpSender> publish_referee_;
     std::vector<OutgoingPacket> vision_pending_;
+    // deliver()'s: the datagrams due now (the frames', the referee message if one is due).
+    std::vector<std::span<const std::uint8_t>> vision_due_;
+    std::vector<std::span<const std::uint8_t>> referee_due_;
+    std::vector<std::uint8_t> referee_message_;
     std::vector<OutgoingPacket> out_;
     std::vector<TruthRobot> truth_;
     std::vector<std::uint8_t> link_state_;  // per robot, team-major

@@ -5,6 +5,8 @@
 #include <span>
 #include <string>
 
+#include <netinet/in.h>
+
 #include "rd/result.hpp"
 
 namespace rd::sim {
@@ -23,9 +25,14 @@ class UdpSender {
     ~UdpSender();
 
     [[nodiscard]] Result<Ok, SendError> send(std::span<const std::uint8_t> bytes);
+    // Several datagrams in this order, in as few system calls as the kernel takes them
+    // (sendmmsg: a vision frame's camera packets in one).
+    [[nodiscard]] Result<Ok, SendError> send(std::span<const std::span<const std::uint8_t>> datagrams);
 
    private:
     UdpSender() = default;
+    [[nodiscard]] sockaddr_in destination() const;
+
     int fd_ = -1;
     std::uint32_t address_ = 0;  // network order
     std::uint16_t port_ = 0;     // network order
