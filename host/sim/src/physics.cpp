@@ -258,8 +258,14 @@ void Physics::apply_ball_floor(double h_s) {
 PlanarState Physics::read_robot(std::size_t i) const {
     const btRigidBody& r = *bullet_->robots.at(i);
     const btTransform& tf = r.getWorldTransform();
+    // A robot turns about z only, its basis' (2, 0) stays 0: Bullet's Euler angles (pitch
+    // -asin 0, the cosines 1) then come down to this one arctangent, bit for bit.
+    const btMatrix3x3& m = tf.getBasis();
     btScalar yaw = 0, pitch = 0, roll = 0;
-    tf.getBasis().getEulerZYX(yaw, pitch, roll);
+    if (m[2].x() == 0)
+        yaw = btAtan2(m[1].x(), m[0].x());
+    else
+        m.getEulerZYX(yaw, pitch, roll);
     PlanarState out;
     out.pos_m = {tf.getOrigin().x(), tf.getOrigin().y()};
     out.theta_rad = yaw;
