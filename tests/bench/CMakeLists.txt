@@ -33,8 +33,11 @@ add_executable(robot_sim_bench robot_sim_bench.cpp)
 target_link_libraries(robot_sim_bench PRIVATE rd_board_sim benchmark::benchmark)
 rd_target_defaults(robot_sim_bench)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE rd_sim benchmark::benchmark)
+target_include_directories(sim_bench PRIVATE ${PROJECT_SOURCE_DIR}/host/sim/src)  # robot_hull.hpp
+target_link_libraries(sim_bench PRIVATE rd_sim benchmark::benchmark PkgConfig::BULLET)
 rd_target_defaults(sim_bench)
 
 add_executable(view_bench view_bench.cpp)
