@@ -82,7 +82,7 @@ Result<Ok, LoopError> HostLoop::on_vision(const Packet& packet) {
     auto snapshot = parts_.pipeline.on_vision(packet.receive_ns, packet.bytes, format);
     if (!snapshot) return Ok{};
     ++stats_.snapshots;
-    stats_.snapshot_digest = world::digest(*snapshot, stats_.snapshot_digest);
+    if (config_.digest_snapshots) stats_.snapshot_digest = world::digest(*snapshot, stats_.snapshot_digest);
     if (parts_.store != nullptr) parts_.store->publish(snapshot);
     if (hooks_.on_snapshot) hooks_.on_snapshot(*snapshot);
     if (parts_.controller == nullptr || !tick_due(snapshot->receive_ns)) return Ok{};

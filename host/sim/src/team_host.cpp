@@ -51,9 +51,11 @@ Result<std::unique_ptr<TeamHost>, TeamError> TeamHost::open(SimWorld& world, Tea
     t->radio_ = std::make_unique<radio::ModemRadio>(std::move(port), rc);
     t->sink_ = std::make_unique<RadioSink>(*t->radio_);
     t->source_ = std::make_unique<loop::UdpSource>(t->vision_rx_, t->referee_rx_, clock);
+    loop::LoopConfig lc = loop::loop_config(setup.host);
+    lc.digest_snapshots = false;  // a match's result does not report it
     t->loop_ = std::make_unique<loop::HostLoop>(
-        loop::LoopParts{*t->pipeline_, clock, t->controller_.get(), t->sink_.get(), setup.recorder, setup.store},
-        loop::loop_config(setup.host), std::move(setup.hooks));
+        loop::LoopParts{*t->pipeline_, clock, t->controller_.get(), t->sink_.get(), setup.recorder, setup.store}, lc,
+        std::move(setup.hooks));
     return t;
 }
 

@@ -100,6 +100,28 @@ TEST(HostLoop, FourCamerasGiveOneCommandFramePerPeriod) {
     }
 }
 
+TEST(HostLoop, SnapshotDigestChainsEverySnapshotUnlessSpared) {
+    const auto packets = still_robot(0.5);
+    std::uint64_t chained = 0xcbf29ce484222325ull;
+    for (const bool digest : {true, false}) {
+        loop::ManualClock clock;
+        perception::Pipeline pipeline(testkit::pipeline_config());
+        loop::LoopConfig config = config_with(1.0 / 60.0);
+        config.digest_snapshots = digest;
+        loop::LoopHooks hooks;
+        hooks.on_snapshot = [&](const world::Snapshot& s) {
+            if (digest) chained = world::digest(s, chained);
+        };
+        loop::HostLoop host_loop({pipeline, clock}, config, hooks);
+        for (const auto& p : packets) CHECK(host_loop.step(p).ok());
+        CHECK(host_loop.stats().snapshots > 20);
+        // Spared: the seed, untouched; else the chain over every snapshot.
+        const std::uint64_t want = digest ? chained : loop::LoopStats{}.snapshot_digest;
+        CHECK(want == host_loop.stats().snapshot_digest);
+    }
+    CHECK(chained != loop::LoopStats{}.snapshot_digest);
+}
+
 TEST(HostLoop, TicksGoOnWhenTheClockJumps) {
     // 60 Hz packets; the host clock jumps back an hour after 0.5 s (a wall clock set back),
     // then forward a day. One tick per packet period all the same, none skipped.

@@ -40,6 +40,9 @@ struct LoopConfig {
     // (host receive time), so several cameras' packets per frame give one command frame.
     // 0: on every snapshot.
     double tick_period_s = 1.0 / 60.0;
+    // LoopStats::snapshot_digest, chained over every snapshot (rd perceive and rd replay
+    // print it; a few microseconds a snapshot, which rd sim, not printing it, spares).
+    bool digest_snapshots = true;
 };
 
 struct LoopParts {
