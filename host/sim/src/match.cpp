@@ -274,7 +274,8 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
         clock_.set(epoch_ns() + now);
         const std::vector<TruthRobot>& robots = truth();
         const BallState ball = world_->physics().ball();
-        const std::vector<KickRecord> kicks = world_->take_kicks();
+        world_->take_kicks(kicks_);
+        const std::vector<KickRecord>& kicks = kicks_;
         for (const KickRecord& k : kicks) {
             const Eigen::Vector2d from = world_->robot_state(k.team, k.robot_id).pos_m;
             stats_->on_kick(k, from, gc_->attack_sign(k.team));

@@ -39,6 +39,7 @@ SimWorld::SimWorld(const WorldConfig& config)
     }
     holding_.assign(2 * config.field.robots_per_team, 0);
     heading_.assign(2 * config.field.robots_per_team, Eigen::Vector2d(1.0, 0.0));
+    heading_theta_.assign(2 * config.field.robots_per_team, 0.0);
     kicks_.reserve(16);
 }
 
@@ -52,9 +53,13 @@ void SimWorld::set_link_cut(TeamColor team, std::size_t id, bool cut) {
 
 void SimWorld::sense(TeamColor team, std::size_t id) {
     const PlanarState& s = physics_.robot(body(team, id));
-    const double c = std::cos(s.theta_rad);
-    const double sn = std::sin(s.theta_rad);
-    heading_[body(team, id)] = {c, sn};
+    // A robot that has not turned since the last millisecond keeps its (cos, sin).
+    if (s.theta_rad != heading_theta_[body(team, id)] || std::isnan(s.theta_rad)) {
+        heading_[body(team, id)] = {std::cos(s.theta_rad), std::sin(s.theta_rad)};
+        heading_theta_[body(team, id)] = s.theta_rad;
+    }
+    const double c = heading_[body(team, id)].x();
+    const double sn = heading_[body(team, id)].y();
     bodies_[index(team)][id] = {static_cast<float>(c * s.vel_mps.x() + sn * s.vel_mps.y()),
                                 static_cast<float>(-sn * s.vel_mps.x() + c * s.vel_mps.y()),
                                 static_cast<float>(s.omega_radps)};
@@ -102,10 +107,14 @@ void SimWorld::step_ms() {
     physics_.step(1e-3);
 }
 
+void SimWorld::take_kicks(std::vector<KickRecord>& out) {
+    out.clear();
+    out.swap(kicks_);  // each keeps its buffer: no allocation a millisecond
+}
+
 std::vector<KickRecord> SimWorld::take_kicks() {
     std::vector<KickRecord> out;
-    out.swap(kicks_);
-    kicks_.reserve(16);
+    take_kicks(out);
     return out;
 }
 

@@ -166,6 +166,7 @@ class Match {
     std::vector<std::uint8_t> referee_message_;
     std::vector<OutgoingPacket> out_;
     std::vector<TruthRobot> truth_;
+    std::vector<KickRecord> kicks_;         // this millisecond's
     std::vector<std::uint8_t> link_state_;  // per robot, team-major
     std::vector<CutResult> cuts_;
     TeamColor latency_team_ = TeamColor::Yellow;

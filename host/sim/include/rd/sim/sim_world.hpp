@@ -71,6 +71,7 @@ class SimWorld {
     [[nodiscard]] const Physics& physics() const { return physics_; }
     // The kicks with a ball since the last call.
     [[nodiscard]] std::vector<KickRecord> take_kicks();
+    void take_kicks(std::vector<KickRecord>& out);  // into `out` (what it held is dropped)
     // Robot whose dribbler holds the ball now, if any.
     [[nodiscard]] bool holding(TeamColor team, std::size_t id) const { return holding_[body(team, id)] != 0; }
     [[nodiscard]] const WorldConfig& config() const { return config_; }
@@ -91,6 +92,7 @@ class SimWorld {
     std::array<std::vector<simboard::BodyVelocity>, 2> bodies_;
     std::vector<std::uint8_t> holding_;
     std::vector<Eigen::Vector2d> heading_;  // (cos, sin) of each body's heading, from sense() for act()
+    std::vector<double> heading_theta_;     // the heading they are of
     std::vector<KickRecord> kicks_;
     std::int64_t now_ns_ = 0;
 };
