@@ -122,6 +122,9 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
         auto r = std::make_unique<btRigidBody>(info);
         r->setLinearFactor(btVector3(1, 1, 0));
         r->setAngularFactor(btVector3(0, 0, 1));
+        // Turning about z alone with inertia about z alone: the gyroscopic torque is zero.
+        // Bullet would compute it every step anyway, as rounding noise (|q|^2 not quite 1).
+        r->setFlags(r->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
         r->setActivationState(DISABLE_DEACTIVATION);
         b.world.addRigidBody(r.get(), kRobot, kStatic | kRobot | kBall);
         r->setGravity(btVector3(0, 0, 0));
