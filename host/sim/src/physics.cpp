@@ -7,12 +7,11 @@
 #include <optional>
 #include <vector>
 
+#include "robot_hull.hpp"
+
 namespace rd::sim {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr int kHullPointsPerRing = 20;
 
 // Who may touch whom: the floor carries only the ball (robots glide 2 mm above it on
 // their wheels' forces), so Bullet never tests robots against the floor.
@@ -21,35 +20,36 @@ constexpr int kStatic = 2;
 constexpr int kRobot = 4;
 constexpr int kBall = 8;
 
-// The robot's hull: a 178 mm circle cut by the flat front, at the floor and the top.
-std::unique_ptr<btConvexHullShape> robot_hull(const RobotBody& b) {
-    auto hull = std::make_unique<btConvexHullShape>();
-    const double front_half_angle = std::acos(b.front_m / b.radius_m);
-    for (const double z : {-0.5 * b.height_m, 0.5 * b.height_m}) {
-        for (int k = 0; k < kHullPointsPerRing; ++k) {
-            const double a = front_half_angle + (2.0 * kPi - 2.0 * front_half_angle) * k / (kHullPointsPerRing - 1);
-            hull->addPoint(btVector3(static_cast<btScalar>(b.radius_m * std::cos(a)),
-                                     static_cast<btScalar>(b.radius_m * std::sin(a)), static_cast<btScalar>(z)),
-                           false);
-        }
-    }
-    hull->setMargin(0.002f);  // Bullet adds its margin around a hull: 4 cm by default
-    hull->recalcLocalAabb();
-    return hull;
-}
-
 btScalar s(double v) { return static_cast<btScalar>(v); }
 
 }  // namespace
 
+// Bullet's world, spared work whose result nobody reads: to find the bodies that sweep
+// (continuous collision detection) Bullet predicts every body's motion, then integrates
+// them all anyway; only the ball sweeps.
+class FieldWorld final : public btDiscreteDynamicsWorld {
+   public:
+    using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+    void set_sweeping(btRigidBody* body) { sweeping_ = body; }
+
+   protected:
+    void createPredictiveContacts(btScalar h) override {
+        releasePredictiveContacts();
+        if (sweeping_ != nullptr) createPredictiveContactsInternal(&sweeping_, 1, h);
+    }
+
+   private:
+    btRigidBody* sweeping_ = nullptr;
+};
+
 struct Physics::Bullet {
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher{&config};
-    btAxisSweep3 broadphase{btVector3(-20, -20, -5), btVector3(20, 20, 10), 64};  // few bodies in a known box
+    // Few bodies in a known box; no ray casts, so no tree kept for them beside the sweep.
+    btAxisSweep3 broadphase{btVector3(-20, -20, -5), btVector3(20, 20, 10), 64, nullptr, true};
     btSequentialImpulseConstraintSolver solver;
-    btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+    FieldWorld world{&dispatcher, &broadphase, &solver, &config};
     std::vector<std::unique_ptr<btCollisionShape>> shapes;
-    std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
     std::vector<std::unique_ptr<btRigidBody>> statics;
     std::vector<std::unique_ptr<btRigidBody>> robots;
     std::unique_ptr<btRigidBody> ball;
@@ -63,6 +63,9 @@ struct Physics::Bullet {
         info.m_friction = s(friction);
         auto body = std::make_unique<btRigidBody>(info);
         world.addRigidBody(body.get(), group, mask);
+        // Bullet keeps a static body asleep and, told to update only awake ones' bounding
+        // boxes, computes this one's just here: as each step would, with the contact margin.
+        world.updateSingleAabb(body.get());
         shapes.push_back(std::move(shape));
         statics.push_back(std::move(body));
         return *statics.back();
@@ -76,6 +79,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     : field_(field), body_(body), ball_params_(ball), bullet_(std::make_unique<Bullet>()) {
     auto& b = *bullet_;
     b.world.setGravity(btVector3(0, 0, s(-9.81)));
+    b.world.setForceUpdateAllAabbs(false);
     // The floor: the ball's friction with it is modelled by hand (apply_ball_floor).
     b.add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btVector3(0, 0, 0),
                  ball.floor_restitution, 0.0, kFloor, kBall);
@@ -105,18 +109,22 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     }
 
     // Robots: in the plane (no tipping, no falling), off the floor by 2 mm.
-    auto hull = robot_hull(body);
+    auto hull = std::make_unique<RobotHull>(body);
     btVector3 inertia(0, 0, s(body.yaw_inertia_kgm2));
     for (std::size_t i = 0; i < robots; ++i) {
-        auto& ms = b.motion_states.emplace_back(std::make_unique<btDefaultMotionState>(
-            btTransform(btQuaternion::getIdentity(),
-                        btVector3(s(-10.0 - static_cast<double>(i)), 0, s(0.5 * body.height_m + 0.002)))));
-        btRigidBody::btRigidBodyConstructionInfo info(s(body.mass_kg), ms.get(), hull.get(), inertia);
+        // No motion states: the states are read from the bodies (Bullet would interpolate
+        // copies of them for a renderer every step).
+        btRigidBody::btRigidBodyConstructionInfo info(s(body.mass_kg), nullptr, hull.get(), inertia);
+        info.m_startWorldTransform.setOrigin(
+            btVector3(s(-10.0 - static_cast<double>(i)), 0, s(0.5 * body.height_m + 0.002)));
         info.m_restitution = s(ball.robot_restitution);
         info.m_friction = s(0.3);
         auto r = std::make_unique<btRigidBody>(info);
         r->setLinearFactor(btVector3(1, 1, 0));
         r->setAngularFactor(btVector3(0, 0, 1));
+        // Turning about z alone with inertia about z alone: the gyroscopic torque is zero.
+        // Bullet would compute it every step anyway, as rounding noise (|q|^2 not quite 1).
+        r->setFlags(r->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
         r->setActivationState(DISABLE_DEACTIVATION);
         b.world.addRigidBody(r.get(), kRobot, kStatic | kRobot | kBall);
         r->setGravity(btVector3(0, 0, 0));
@@ -127,9 +135,8 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
 
     auto sphere = std::make_unique<btSphereShape>(s(ball.radius_m));
     btVector3 ball_inertia(0, 0, 0);
-    auto& bms = b.motion_states.emplace_back(std::make_unique<btDefaultMotionState>(
-        btTransform(btQuaternion::getIdentity(), btVector3(0, 0, s(ball.radius_m)))));
-    btRigidBody::btRigidBodyConstructionInfo binfo(s(ball.mass_kg), bms.get(), sphere.get(), ball_inertia);
+    btRigidBody::btRigidBodyConstructionInfo binfo(s(ball.mass_kg), nullptr, sphere.get(), ball_inertia);
+    binfo.m_startWorldTransform.setOrigin(btVector3(0, 0, s(ball.radius_m)));
     binfo.m_restitution = 1.0;  // the other body's restitution decides (Bullet multiplies them)
     binfo.m_friction = 0.0;
     b.ball = std::make_unique<btRigidBody>(binfo);
@@ -138,6 +145,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
     b.ball->setCcdMotionThreshold(s(0.5 * ball.radius_m));
     b.ball->setCcdSweptSphereRadius(s(0.8 * ball.radius_m));
     b.world.addRigidBody(b.ball.get(), kBall, kFloor | kStatic | kRobot);
+    b.world.set_sweeping(b.ball.get());
     b.shapes.push_back(std::move(sphere));
     for (std::size_t i = 0; i < robots; ++i) robot_states_.push_back(read_robot(i));
 }
@@ -156,7 +164,6 @@ void Physics::place_robot(std::size_t i, const Eigen::Vector2d& pos_m, double th
     btTransform tf(btQuaternion(btVector3(0, 0, 1), s(theta_rad)),
                    btVector3(s(pos_m.x()), s(pos_m.y()), s(0.5 * body_.height_m + 0.002)));
     r.setWorldTransform(tf);
-    r.getMotionState()->setWorldTransform(tf);
     r.setLinearVelocity(btVector3(0, 0, 0));
     r.setAngularVelocity(btVector3(0, 0, 0));
     r.clearForces();
@@ -175,7 +182,6 @@ void Physics::place_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& ve
     const double z = std::max(pos_m.z(), ball_params_.radius_m);
     btTransform tf(btQuaternion::getIdentity(), btVector3(s(pos_m.x()), s(pos_m.y()), s(z)));
     ball.setWorldTransform(tf);
-    ball.getMotionState()->setWorldTransform(tf);
     ball.clearForces();
     kick_ball(vel_mps);
     if (rolling) switch_speed_mps_ = vel_mps.head<2>().norm();
@@ -255,8 +261,14 @@ void Physics::apply_ball_floor(double h_s) {
 PlanarState Physics::read_robot(std::size_t i) const {
     const btRigidBody& r = *bullet_->robots.at(i);
     const btTransform& tf = r.getWorldTransform();
+    // A robot turns about z only, its basis' (2, 0) stays 0: Bullet's Euler angles (pitch
+    // -asin 0, the cosines 1) then come down to this one arctangent, bit for bit.
+    const btMatrix3x3& m = tf.getBasis();
     btScalar yaw = 0, pitch = 0, roll = 0;
-    tf.getBasis().getEulerZYX(yaw, pitch, roll);
+    if (m[2].x() == 0)
+        yaw = btAtan2(m[1].x(), m[0].x());
+    else
+        m.getEulerZYX(yaw, pitch, roll);
     PlanarState out;
     out.pos_m = {tf.getOrigin().x(), tf.getOrigin().y()};
     out.theta_rad = yaw;
