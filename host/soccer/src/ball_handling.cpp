@@ -11,9 +11,12 @@ namespace rd::soccer {
 namespace {
 
 constexpr double kContact_m = kRobotRadius_m + kBallRadius_m + 0.005;  // centre to ball centre, touching
-constexpr double kStaging_m = 0.28;         // stand here behind the ball before the last approach
-constexpr double kAlignedLateral_m = 0.05;  // off the kick line by less: aligned (the push steers back onto it)
-constexpr double kAlignedHeading_rad = 0.2;
+constexpr double kStaging_m = 0.28;  // stand here behind the ball before the last approach
+// Off the kick line, and turned from it, by less: aligned (the push steers back onto the
+// line). Looser, the ball meets the front off its middle, bounces off before the IR pairs
+// see it, and the kick fires at nothing.
+constexpr double kAlignedLateral_m = 0.02;
+constexpr double kAlignedHeading_rad = 0.08;
 constexpr double kArmTimeout_s = 0.5;
 constexpr double kArmedOnTheWay_rad = 0.25;
 
@@ -30,6 +33,34 @@ Eigen::Vector2d capped(const Eigen::Vector2d& v, double v_max) {
 
 constexpr double kPushing_m = 0.2;
 constexpr double kPushingSpeed_mps = 0.5;
+
+constexpr double kOrbitFrom_m = 1.2;      // nearer the ball than this, the robot walks round it ...
+constexpr double kOrbitRadius_m = 0.3;    // ... on this circle ...
+constexpr double kOrbitStep_rad = 0.7;    // ... this far ahead of where it is
+constexpr double kOrbitInField_m = -0.1;  // the circle may leave the field lines by this much (rules: 0.15)
+
+// Where to go next on the way round the ball to the staging point behind it: a step along
+// the circle on the shorter side, or the other when the shorter one leaves the field. Asked
+// for the far side at once, the route planner dithers where the ball lies by a line or in
+// a corner: every way round looks as long, and the robot swings to and fro in front of it.
+Eigen::Vector2d round_the_ball(const Field& f, const Eigen::Vector2d& me, const Eigen::Vector2d& ball,
+                               const Eigen::Vector2d& staging) {
+    const Eigen::Vector2d rel = me - ball;
+    if (rel.norm() > kOrbitFrom_m || rel.norm() < 1e-6) return staging;
+    const double from = angle_of(rel);
+    const double gap = std::remainder(angle_of(staging - ball) - from, 2.0 * M_PI);
+    if (std::abs(gap) <= kOrbitStep_rad) return staging;
+    const auto stays_in_field = [&](double sense) {
+        const double arc = sense * gap > 0.0 ? std::abs(gap) : 2.0 * M_PI - std::abs(gap);
+        for (double a = 0.0; a < arc; a += 0.15) {
+            if (!f.in_field(ball + kOrbitRadius_m * unit(from + sense * a), kOrbitInField_m)) return false;
+        }
+        return true;
+    };
+    double sense = gap > 0.0 ? 1.0 : -1.0;
+    if (!stays_in_field(sense) && stays_in_field(-sense)) sense = -sense;
+    return ball + kOrbitRadius_m * unit(from + sense * kOrbitStep_rad);
+}
 
 }  // namespace
 
@@ -131,7 +162,7 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
     } else {
         // Around the ball to the staging point, without touching it; facing the aim
         // already, a ball that reaches the sensor on the way goes the right way: kick it.
-        in.target_m = ball - dir * kStaging_m;
+        in.target_m = round_the_ball(s.field, me.pos_m, ball, ball - dir * kStaging_m);
         in.ball_clearance_m = kStaging_m - 0.06;
         if (heading_error(me.theta_rad, kick_heading) < kArmedOnTheWay_rad) in.kick = kick;
     }

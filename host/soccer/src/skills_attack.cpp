@@ -15,15 +15,28 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kPassMinClearance_m = 0.12;
 constexpr double kPassMinDistance_m = 0.8;
 constexpr double kPassMaxDistance_m = 5.5;
-constexpr double kChipSpeed_mps = 3.5;
 constexpr double kReceiveCone_m = 0.6;  // a ball whose line passes this close is coming to me
 constexpr double kShotLaneHalfWidth_m = 0.6;
+constexpr double kMinChipOpening_rad = 3.0 * kDegToRad;  // a chip bounces: less accurate than a shot
 
 std::vector<Circle> blockers(const Situation& s, std::optional<std::uint8_t> except_ours) {
     std::vector<Circle> out;
     for (const world::Robot& r : s.world().theirs) out.push_back({r.pos_m, kRobotRadius_m});
     for (const world::Robot& r : s.world().ours) {
         if (!except_ours || r.id != *except_ours) out.push_back({r.pos_m, kRobotRadius_m});
+    }
+    return out;
+}
+
+// A chip flies over the robots this near the kicker (its flight is 2 m at the most; a robot
+// stands 0.15 m high) and rolls on: a chip shot sees only the robots beyond.
+constexpr double kChipCarry_m = 1.5;
+constexpr double kChipShotRange_m = 5.0;  // farther, the rolling ball is too slow to beat anyone to the goal
+
+std::vector<Circle> beyond_chip(const std::vector<Circle>& all, const Eigen::Vector2d& ball) {
+    std::vector<Circle> out;
+    for (const Circle& c : all) {
+        if ((c.centre - ball).norm() > kChipCarry_m) out.push_back(c);
     }
     return out;
 }
@@ -45,6 +58,8 @@ std::optional<Eigen::Vector2d> best_pass_target(const SkillContext& c, std::uint
         if (m.id == me || m.skill == SkillId::Goalkeeper) continue;
         const double d = (m.pos_m - s.ball_m).norm();
         if (d < kPassMinDistance_m || d > kPassMaxDistance_m) continue;
+        // In our half, never back toward our goal: a pass intercepted there is a shot at it.
+        if (s.ball_m.x() < 0.0 && m.pos_m.x() < s.ball_m.x()) continue;
         const double clearance = line_clearance(s.ball_m, m.pos_m, obstacles);
         if (clearance < kPassMinClearance_m) continue;
         const auto opening = widest_opening(m.pos_m, a, b, obstacles);
@@ -62,9 +77,18 @@ std::pair<Eigen::Vector2d, codec::KickRequest> choose_kick(const SkillContext& c
                                                            bool may_pass, bool may_chip, bool may_score) {
     const Situation& s = c.situation;
     const auto [a, b] = their_posts(s.field);
-    const auto opening = widest_opening(s.ball_m, a, b, blockers(s, me));
+    const std::vector<Circle> in_the_way = blockers(s, me);
+    const auto opening = widest_opening(s.ball_m, a, b, in_the_way);
     if (may_score && opening && opening->angle_rad >= min_opening_rad) {
         return {opening->centre(), straight_kick(std::min(shoot_speed, c.robot.max_kick_speed_mps))};
+    }
+    const double chip_speed = c.robot.max_chip_speed_mps;
+    if (may_score && may_chip && (s.field.their_goal() - s.ball_m).norm() < kChipShotRange_m) {
+        // Blocked only near the ball (robots crowding it): over them at the goal.
+        const auto over = widest_opening(s.ball_m, a, b, beyond_chip(in_the_way, s.ball_m));
+        if (over && over->angle_rad >= std::max(min_opening_rad, kMinChipOpening_rad)) {
+            return {over->centre(), chip_kick(chip_speed)};
+        }
     }
     if (may_pass || !may_score) {
         if (const auto target = best_pass_target(c, me)) {
@@ -72,10 +96,11 @@ std::pair<Eigen::Vector2d, codec::KickRequest> choose_kick(const SkillContext& c
             return {*target, straight_kick(pass_speed(c, d, pass_arrive_speed))};
         }
     }
-    if (may_chip && may_score) return {s.field.their_goal(), chip_kick(kChipSpeed_mps)};
+    // Blocked: over the robots standing in the way, as far as a chip goes.
+    if (may_chip && may_score) return {s.field.their_goal(), chip_kick(chip_speed)};
     if (may_score) return {opening ? opening->centre() : s.field.their_goal(), straight_kick(shoot_speed)};
     // Nowhere to pass and no goal allowed: play it forward toward a corner.
-    return {{s.field.half_length() - 1.0, s.ball_m.y() >= 0.0 ? 1.5 : -1.5}, chip_kick(kChipSpeed_mps)};
+    return {{s.field.half_length() - 1.0, s.ball_m.y() >= 0.0 ? 1.5 : -1.5}, chip_kick(chip_speed)};
 }
 
 Intent attacker(const SkillContext& c, const world::Robot& me, const SkillParams& p) {

@@ -57,7 +57,8 @@ Intent set_play_kicker(const SkillContext& c, const world::Robot& me, const Skil
             kick.second = chip_kick(std::min(kick.second.speed_mps, 4.0f));
             break;
         case SetPlayKick::Auto:
-            kick = choose_kick(c, me.id, speed, kPassArrive_mps, kAutoMinOpening_rad, true, false, may_score);
+            // A blocked kick is chipped, over the robots that crowd it.
+            kick = choose_kick(c, me.id, speed, kPassArrive_mps, kAutoMinOpening_rad, true, true, may_score);
             break;
     }
     if (skill == SkillId::PenaltyKicker && may_score) {
@@ -84,10 +85,15 @@ Intent set_play_kicker(const SkillContext& c, const world::Robot& me, const Skil
                           (skill == SkillId::PenaltyKicker && phase == Phase::Penalty) ||
                           (skill == SkillId::FreeKickTaker && phase == Phase::FreeKick) || phase == Phase::Running;
     if (may_kick) return play_ball(c, me, kick.first, kick.second);
+    // Stopped before our free kick, the ball may still lie out where it left the field: wait
+    // behind the spot it will be put on.
+    const auto& designated = s.world().referee.designated_position_m;
+    const Eigen::Vector2d spot =
+        skill == SkillId::FreeKickTaker && phase == Phase::Stop && designated ? *designated : s.ball_m;
     Intent in;
-    Eigen::Vector2d dir = kick.first - s.ball_m;
+    Eigen::Vector2d dir = kick.first - spot;
     if (dir.norm() < 1e-9) dir = Eigen::Vector2d(1.0, 0.0);
-    in.target_m = s.ball_m - dir.normalized() * kSetPlayStandoff_m;
+    in.target_m = spot - dir.normalized() * kSetPlayStandoff_m;
     in.heading_rad = angle_of(dir);
     return in;
 }
