@@ -52,7 +52,7 @@ Eigen::Vector2d round_the_ball(const Field& f, const Eigen::Vector2d& me, const 
     if (std::abs(gap) <= kOrbitStep_rad) return staging;
     const auto stays_in_field = [&](double sense) {
         const double arc = sense * gap > 0.0 ? std::abs(gap) : 2.0 * M_PI - std::abs(gap);
-        for (double a = 0.0; a < arc; a += 0.15) {
+        for (double a = 0.0; a < arc - kOrbitStep_rad; a += 0.15) {  // the last step: to the staging point
             if (!f.in_field(ball + kOrbitRadius_m * unit(from + sense * a), kOrbitInField_m)) return false;
         }
         return true;

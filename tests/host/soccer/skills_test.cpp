@@ -146,11 +146,28 @@ TEST(Skills, TheAttackerShootsAtAnOpenGoalFromBehindTheBall) {
 
 TEST(Skills, TheAttackerWalksAroundABallItIsInFrontOf) {
     Scene scene;
-    scene.ball(2.0, 0.0).ours(7, 2.5, 0.05, M_PI);  // between ball and goal
+    scene.ball(2.0, 0.0).ours(7, 2.5, 0.05, M_PI);  // between ball and goal, a little to the left
     const Intent in = Frame(scene).run(SkillId::Attacker, params(SkillId::Attacker), 7);
-    CHECK(in.target_m.x() < 2.0 - 0.2);  // the staging point behind the ball
+    // A step round the ball on a circle clear of it, on the shorter (left) side, on toward
+    // the staging point behind it.
+    const Eigen::Vector2d rel = in.target_m - Eigen::Vector2d(2.0, 0.0);
+    CHECK(rel.norm() > kRobotRadius_m + kBallRadius_m + 0.1);
+    CHECK(rel.norm() < 0.4);
+    CHECK(in.target_m.y() > 0.1);
+    CHECK(angle_of(rel) > std::atan2(0.05, 0.5) + 0.3);
     CHECK(in.ball_clearance_m > kRobotRadius_m);
     CHECK(in.kick.kind == rd::codec::KickKind::None);
+}
+
+TEST(Skills, ByATouchLineTheAttackerWalksRoundTheBallOnTheFieldSide) {
+    Scene scene;
+    // The ball 0.1 m from the touch line (y = -3), the robot in front of it just on the
+    // line's side: the shorter way round passes outside the field.
+    scene.ball(2.0, -2.9).ours(7, 2.5, -2.95, M_PI);
+    const Intent in = Frame(scene).run(SkillId::Attacker, params(SkillId::Attacker), 7);
+    CHECK(in.target_m.y() > -2.9 + 0.1);
+    CHECK(in.target_m.x() > 2.0);
+    CHECK((in.target_m - Eigen::Vector2d(2.0, -2.9)).norm() < 0.4);
 }
 
 TEST(Skills, TheAttackerPassesWhenTheGoalIsBlocked) {
@@ -162,12 +179,44 @@ TEST(Skills, TheAttackerPassesWhenTheGoalIsBlocked) {
     for (int i = 0; i < 5; ++i) scene.theirs(static_cast<std::uint8_t>(i), 2.4, -0.4 + 0.2 * i);  // a wall
     Frame f(scene);
     f.team = {{7, SkillId::Attacker, {2.1, -0.2}}, {8, SkillId::Receiver, {1.0, 2.0}}};
-    const Intent in = f.run(SkillId::Attacker, params(SkillId::Attacker), 7);
+    // Not over the wall: chipping is off.
+    const Intent in = f.run(SkillId::Attacker, with(SkillId::Attacker, param::kAttackerChipWhenBlocked, 0.0), 7);
     CHECK(in.kick.kind == rd::codec::KickKind::Straight);
     // Toward the receiver, paced to arrive at 2.5 m/s: v0 = sqrt(2.5^2 + 2 * 0.4 * d).
     const double d = (Eigen::Vector2d(1.0, 2.0) - Eigen::Vector2d(2.0, 0.0)).norm();
     DOUBLES_EQUAL(std::sqrt(2.5 * 2.5 + 0.8 * d), in.kick.speed_mps, 1e-5);
     DOUBLES_EQUAL(std::atan2(2.0, -1.0), in.heading_rad, 1e-9);
+}
+
+TEST(Skills, TheAttackerChipsOverAWallAtTheBallWhenTheGoalBehindItIsOpen) {
+    Scene scene;
+    scene.ball(2.0, 0.0).ours(7, 1.6, 0.0, 0.0).ours(8, 1.0, 2.0);
+    for (int i = 0; i < 5; ++i) scene.theirs(static_cast<std::uint8_t>(i), 2.4, -0.4 + 0.2 * i);  // a wall
+    Frame f(scene);
+    f.team = {{7, SkillId::Attacker, {1.6, 0.0}}, {8, SkillId::Receiver, {1.0, 2.0}}};
+    const Intent chip = f.run(SkillId::Attacker, params(SkillId::Attacker), 7);
+    CHECK(chip.kick.kind == rd::codec::KickKind::Chip);
+    DOUBLES_EQUAL(kRobot.max_chip_speed_mps, chip.kick.speed_mps, 1e-6);  // as far as it flies
+    DOUBLES_EQUAL(0.0, chip.heading_rad, 0.05);                          // at the goal
+    // A goalkeeper's wall on the goal line as well: no chip shot, the pass.
+    for (int i = 0; i < 6; ++i) scene.theirs(static_cast<std::uint8_t>(10 + i), 4.3, -0.5 + 0.2 * i);
+    Frame g(scene);
+    g.team = f.team;
+    const Intent pass = g.run(SkillId::Attacker, params(SkillId::Attacker), 7);
+    CHECK(pass.kick.kind != rd::codec::KickKind::Chip);
+    DOUBLES_EQUAL(std::atan2(2.0, -1.0), pass.heading_rad, 1e-9);  // turning to the receiver
+}
+
+TEST(Skills, InOurHalfNoPassGoesBackTowardOurGoal) {
+    Scene scene;
+    // A wall before the ball; the only free teammate stands behind it, nearer our goal.
+    scene.ball(-2.0, 0.0).ours(7, -2.4, 0.0, 0.0).ours(8, -3.3, 1.5);
+    for (int i = 0; i < 5; ++i) scene.theirs(static_cast<std::uint8_t>(i), -1.6, -0.4 + 0.2 * i);
+    Frame f(scene);
+    f.team = {{7, SkillId::Attacker, {-2.4, 0.0}}, {8, SkillId::Receiver, {-3.3, 1.5}}};
+    const Intent in = f.run(SkillId::Attacker, params(SkillId::Attacker), 7);
+    CHECK(in.kick.kind == rd::codec::KickKind::Chip);  // forward, over the wall
+    CHECK(std::abs(in.heading_rad) < M_PI / 2.0);
 }
 
 TEST(Skills, ARollingBallIsInterceptedByThePaperMethodsPlan) {
