@@ -85,15 +85,10 @@ Intent set_play_kicker(const SkillContext& c, const world::Robot& me, const Skil
                           (skill == SkillId::PenaltyKicker && phase == Phase::Penalty) ||
                           (skill == SkillId::FreeKickTaker && phase == Phase::FreeKick) || phase == Phase::Running;
     if (may_kick) return play_ball(c, me, kick.first, kick.second);
-    // Stopped before our free kick, the ball may still lie out where it left the field: wait
-    // behind the spot it will be put on.
-    const auto& designated = s.world().referee.designated_position_m;
-    const Eigen::Vector2d spot =
-        skill == SkillId::FreeKickTaker && phase == Phase::Stop && designated ? *designated : s.ball_m;
     Intent in;
-    Eigen::Vector2d dir = kick.first - spot;
+    Eigen::Vector2d dir = kick.first - s.ball_m;
     if (dir.norm() < 1e-9) dir = Eigen::Vector2d(1.0, 0.0);
-    in.target_m = spot - dir.normalized() * kSetPlayStandoff_m;
+    in.target_m = s.ball_m - dir.normalized() * kSetPlayStandoff_m;
     in.heading_rad = angle_of(dir);
     return in;
 }
