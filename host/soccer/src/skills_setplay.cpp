@@ -57,7 +57,8 @@ Intent set_play_kicker(const SkillContext& c, const world::Robot& me, const Skil
             kick.second = chip_kick(std::min(kick.second.speed_mps, 4.0f));
             break;
         case SetPlayKick::Auto:
-            kick = choose_kick(c, me.id, speed, kPassArrive_mps, kAutoMinOpening_rad, true, false, may_score);
+            // A blocked kick is chipped, over the robots that crowd it.
+            kick = choose_kick(c, me.id, speed, kPassArrive_mps, kAutoMinOpening_rad, true, true, may_score);
             break;
     }
     if (skill == SkillId::PenaltyKicker && may_score) {
