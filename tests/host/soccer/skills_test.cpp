@@ -197,7 +197,7 @@ TEST(Skills, TheAttackerChipsOverAWallAtTheBallWhenTheGoalBehindItIsOpen) {
     const Intent chip = f.run(SkillId::Attacker, params(SkillId::Attacker), 7);
     CHECK(chip.kick.kind == rd::codec::KickKind::Chip);
     DOUBLES_EQUAL(kRobot.max_chip_speed_mps, chip.kick.speed_mps, 1e-6);  // as far as it flies
-    DOUBLES_EQUAL(0.0, chip.heading_rad, 0.05);                          // at the goal
+    DOUBLES_EQUAL(0.0, chip.heading_rad, 0.05);                           // at the goal
     // A goalkeeper's wall on the goal line as well: no chip shot, the pass.
     for (int i = 0; i < 6; ++i) scene.theirs(static_cast<std::uint8_t>(10 + i), 4.3, -0.5 + 0.2 * i);
     Frame g(scene);
