@@ -396,7 +396,15 @@ def case_field(args, driver):
             p = near_line(image, *page_point(driver, x, y))
             check(is_green(p), f"no {what} at ({x}, {y}) m (the log sent lines, not that one): {p}")
 
-        # The robot on the screenshot, before and after zoom, pan and flip.
+        # The robot on the screenshot, before and after zoom, pan and flip: once the replay has
+        # ended (no new snapshot for 0.5 s), so the robot stands still between the screenshots
+        # (under tsan the log was still playing and it moved 2 px).
+        def replay_ended():
+            before_seq = frame(driver)["snapshot"]["sequence"]
+            time.sleep(0.5)
+            return frame(driver)["snapshot"]["sequence"] == before_seq
+
+        wait_for("the replay's end", replay_ended, timeout_s=60.0)
         canvas = driver.find_element(By.ID, "field")
         rect = driver.execute_script("const r = arguments[0].getBoundingClientRect(); "
                                      "return [r.left, r.top, r.width, r.height];", canvas)
