@@ -15,6 +15,16 @@
 
 namespace {
 
+// The robot bounces both tables measure.
+struct RobotBounceCase {
+    const char* name;
+    bool moving;
+    double offset;
+};
+constexpr RobotBounceCase kRobotBounces[] = {{"standing robot, head-on, 2.5 m/s", false, 0.0},
+                                             {"standing robot, 5 cm off-centre", false, 0.05},
+                                             {"robot driving at the ball at 1 m/s, head-on", true, 0.0}};
+
 using namespace rd;
 using namespace rd::testkit;
 
@@ -93,14 +103,7 @@ void target_table() {
         std::snprintf(name, sizeof name, "wall, 2.5 m/s at %2.0f deg, decel 0.35", angle);
         target_row(name, r);
     }
-    const struct {
-        const char* name;
-        bool moving;
-        double offset;
-    } robots[] = {{"standing robot, head-on, 2.5 m/s", false, 0.0},
-                  {"standing robot, 5 cm off-centre", false, 0.05},
-                  {"robot driving at the ball at 1 m/s, head-on", true, 0.0}};
-    for (const auto& b : robots) {
+    for (const auto& b : kRobotBounces) {
         TargetResult r;
         add_targets(r, robot_bounce_scene({0.5, 41, {}}, b.moving, b.offset), BallEventKind::RobotBounce);
         target_row(b.name, r);
@@ -197,14 +200,7 @@ void bounce_table(bool quick) {
             bounce_row(name, s, BallEventKind::WallBounce);
         }
     }
-    const struct {
-        const char* name;
-        bool moving;
-        double offset;
-    } robots[] = {{"standing robot, head-on, 2.5 m/s", false, 0.0},
-                  {"standing robot, 5 cm off-centre", false, 0.05},
-                  {"robot driving at the ball at 1 m/s, head-on", true, 0.0}};
-    for (const auto& r : robots) {
+    for (const auto& r : kRobotBounces) {
         bounce_row(r.name, robot_bounce_scene({0.5, 41, {}}, r.moving, r.offset), BallEventKind::RobotBounce);
     }
 }
