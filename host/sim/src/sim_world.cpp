@@ -54,7 +54,7 @@ void SimWorld::set_link_cut(TeamColor team, std::size_t id, bool cut) {
 void SimWorld::sense(TeamColor team, std::size_t id) {
     const PlanarState& s = physics_.robot(body(team, id));
     // A robot that has not turned since the last millisecond keeps its (cos, sin).
-    if (s.theta_rad != heading_theta_[body(team, id)] || std::isnan(s.theta_rad)) {
+    if (s.theta_rad != heading_theta_[body(team, id)]) {
         heading_[body(team, id)] = {std::cos(s.theta_rad), std::sin(s.theta_rad)};
         heading_theta_[body(team, id)] = s.theta_rad;
     }
@@ -110,12 +110,6 @@ void SimWorld::step_ms() {
 void SimWorld::take_kicks(std::vector<KickRecord>& out) {
     out.clear();
     out.swap(kicks_);  // each keeps its buffer: no allocation a millisecond
-}
-
-std::vector<KickRecord> SimWorld::take_kicks() {
-    std::vector<KickRecord> out;
-    take_kicks(out);
-    return out;
 }
 
 }  // namespace rd::sim

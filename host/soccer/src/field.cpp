@@ -84,6 +84,17 @@ Eigen::Vector2d Field::out_of_their_defense(const Eigen::Vector2d& p, double mar
     return b.contains(p) ? b.push_out(p, false) : p;
 }
 
+std::vector<Eigen::Vector2d> Field::around_their_defense(double margin, double step) const {
+    const Box b = their_box(*this, margin);
+    std::vector<Eigen::Vector2d> out;
+    for (double y = b.y_min; y <= b.y_max + 1e-9; y += step) out.emplace_back(b.x_min, y);
+    for (double x = b.x_min; x <= half_length() + boundary_m + 1e-9; x += step) {
+        out.emplace_back(x, b.y_max);
+        out.emplace_back(x, b.y_min);
+    }
+    return out;
+}
+
 Field::Gap Field::gap_to_our_defense(const Eigen::Vector2d& p, double margin) const {
     return our_box(*this, margin).gap(p);
 }

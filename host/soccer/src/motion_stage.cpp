@@ -47,14 +47,19 @@ void add_robots(std::vector<motion::Obstacle>& out, const std::vector<world::Rob
     }
 }
 
-// Does the straight way from a to b keep clear of every obstacle (standing where it is)
-// and of the defense areas the robot may not enter?
-bool way_free(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::vector<motion::Obstacle>& obstacles,
-              const Field& field, const RobotRules& rules) {
-    const bool clear = std::all_of(obstacles.begin(), obstacles.end(), [&](const motion::Obstacle& o) {
+// Does the straight way from a to b (a spot, when b is a) keep clear of every obstacle,
+// standing where it is?
+bool clear_of_obstacles(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                        const std::vector<motion::Obstacle>& obstacles) {
+    return std::all_of(obstacles.begin(), obstacles.end(), [&](const motion::Obstacle& o) {
         return distance_to_segment(o.pos, a, b) >= o.radius_m + kRobotRadius_m + kFreeWayMargin_m;
     });
-    if (!clear) return false;
+}
+
+// ... and of the defense areas the robot may not enter?
+bool way_free(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::vector<motion::Obstacle>& obstacles,
+              const Field& field, const RobotRules& rules) {
+    if (!clear_of_obstacles(a, b, obstacles)) return false;
     const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kAreaSampleStep_m)));
     for (int i = 0; i <= steps; ++i) {
         const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
@@ -95,27 +100,14 @@ Eigen::Vector2d shield(const Eigen::Vector2d& v, const Eigen::Vector2d& p, const
 Eigen::Vector2d way_out_of_their_defense(const Eigen::Vector2d& p, const Field& field, double keepout_m,
                                          const std::vector<motion::Obstacle>& obstacles) {
     const double m = keepout_m + kLeaveBeyond_m;
-    const double front_x = field.half_length() - field.defense_depth_m - m;
-    const double side_y = 0.5 * field.defense_width_m + m;
-    const double back_x = field.half_length() + field.boundary_m;
-    const auto clear_of = [&](const auto& distance) {
-        return std::all_of(obstacles.begin(), obstacles.end(), [&](const motion::Obstacle& o) {
-            return distance(o) >= o.radius_m + kRobotRadius_m + kFreeWayMargin_m;
-        });
-    };
     std::optional<Eigen::Vector2d> straight;
     std::optional<Eigen::Vector2d> free;
-    const auto consider = [&](const Eigen::Vector2d& q) {
+    for (const Eigen::Vector2d& q : field.around_their_defense(m, kAreaSampleStep_m)) {
         const double d = (q - p).norm();
-        if (!clear_of([&](const motion::Obstacle& o) { return (o.pos - q).norm(); })) return;
+        if (!clear_of_obstacles(q, q, obstacles)) continue;
         if (!free || d < (*free - p).norm()) free = q;
-        if (straight && d >= (*straight - p).norm()) return;
-        if (clear_of([&](const motion::Obstacle& o) { return distance_to_segment(o.pos, p, q); })) straight = q;
-    };
-    for (double y = -side_y; y <= side_y + 1e-9; y += kAreaSampleStep_m) consider({front_x, y});
-    for (double x = front_x; x <= back_x + 1e-9; x += kAreaSampleStep_m) {
-        consider({x, side_y});
-        consider({x, -side_y});
+        if (straight && d >= (*straight - p).norm()) continue;
+        if (clear_of_obstacles(p, q, obstacles)) straight = q;
     }
     if (straight) return *straight;
     return free.value_or(field.out_of_their_defense(p, m));

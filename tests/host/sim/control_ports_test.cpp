@@ -93,10 +93,12 @@ struct Field {
     // Steps the field, the ports read once a millisecond; a datagram on loopback can take
     // a moment to be readable, so the first step waits for it.
     void run_ms(int ms) {
+        std::vector<sim::KickRecord> kicks;
         for (int i = 0; i < ms; ++i) {
             ports->poll();
             world.step_ms();
-            ports->send_status(world.take_kicks());
+            world.take_kicks(kicks);
+            ports->send_status(kicks);
         }
     }
     // Reads until `datagrams` more have come in (waiting up to 50 ms for them).

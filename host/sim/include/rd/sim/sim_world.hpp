@@ -69,9 +69,8 @@ class SimWorld {
     void set_link_cut(TeamColor team, std::size_t id, bool cut);
     [[nodiscard]] Physics& physics() { return physics_; }
     [[nodiscard]] const Physics& physics() const { return physics_; }
-    // The kicks with a ball since the last call.
-    [[nodiscard]] std::vector<KickRecord> take_kicks();
-    void take_kicks(std::vector<KickRecord>& out);  // into `out` (what it held is dropped)
+    // The kicks with a ball since the last call, into `out` (what it held is dropped).
+    void take_kicks(std::vector<KickRecord>& out);
     // Robot whose dribbler holds the ball now, if any.
     [[nodiscard]] bool holding(TeamColor team, std::size_t id) const { return holding_[body(team, id)] != 0; }
     [[nodiscard]] const WorldConfig& config() const { return config_; }

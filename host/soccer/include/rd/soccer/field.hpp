@@ -4,6 +4,8 @@
 // the vision sends (or its defaults).
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "rd/vision/types.hpp"
 
 namespace rd::soccer {
@@ -38,6 +40,9 @@ struct Field {
     // The nearest point outside a defense area grown by margin (p itself when outside).
     [[nodiscard]] Eigen::Vector2d out_of_our_defense(const Eigen::Vector2d& p, double margin) const;
     [[nodiscard]] Eigen::Vector2d out_of_their_defense(const Eigen::Vector2d& p, double margin) const;
+    // Points on their defense area grown by margin, `step` apart, along the sides that face
+    // the field: its front (from -y to +y), then both sides from the front to the wall.
+    [[nodiscard]] std::vector<Eigen::Vector2d> around_their_defense(double margin, double step) const;
 
     // How far p is from a defense area grown by margin, and the unit vector toward it
     // (distance 0 inside).
