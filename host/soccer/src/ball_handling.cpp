@@ -31,6 +31,7 @@ Eigen::Vector2d capped(const Eigen::Vector2d& v, double v_max) {
     return v.norm() > v_max ? Eigen::Vector2d(v * (v_max / v.norm())) : v;
 }
 
+constexpr double kBeyondLanding_m = kRobotRadius_m + kBallRadius_m + 0.03;
 constexpr double kPushing_m = 0.2;
 constexpr double kPushingSpeed_mps = 0.5;
 
@@ -108,6 +109,16 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
     // A ball on my own dribbler, or that I am pushing, moves because I do: not one to intercept.
     const bool mine = ball_at_front(me, ball) || ((ball - me.pos_m).norm() < kPushing_m &&
                                                   (s.ball_vel_mps - me.vel_mps).norm() < kPushingSpeed_mps);
+    if (s.ball_landing_m && !mine) {
+        // Chipped: its floor point passes under the robots, so meet it where it comes down,
+        // a robot's depth beyond, so that it lands in front of the dribbler, not on the robot.
+        const Eigen::Vector2d along = s.ball_vel_mps.norm() > 1e-6 ? s.ball_vel_mps.normalized() : Eigen::Vector2d::Zero();
+        in.target_m = *s.ball_landing_m + along * kBeyondLanding_m;
+        in.heading_rad = heading_to(in.target_m, aim);
+        in.kick = kick;
+        in.intercept = InterceptDebug{me.id, in.target_m, s.ball_lands_in_s};
+        return in;
+    }
     if (s.ball_seen && ball_speed > c.config.intercept_min_ball_speed_mps && !mine) {
         motion::InterceptRequest r;
         r.robot = {me.pos_m, me.vel_mps};

@@ -1,5 +1,6 @@
 #include "rd/soccer/situation.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace rd::soccer {
@@ -43,6 +44,9 @@ Situation analyse(const world::Snapshot& snapshot, const PossessionConfig& confi
         s.ball_seen = true;
         s.ball_m = snapshot.ball->pos_m;
         s.ball_vel_mps = snapshot.ball->vel_mps;
+        s.ball_height_m = snapshot.ball->height_m;
+        s.ball_landing_m = snapshot.ball->landing_m;
+        if (snapshot.ball->landing_s) s.ball_lands_in_s = std::max(0.0, *snapshot.ball->landing_s - snapshot.t_s);
     }
     s.our_nearest_id = nearest(snapshot.ours, s.ball_m, s.our_ball_distance_m);
     s.their_nearest_id = nearest(snapshot.theirs, s.ball_m, s.their_ball_distance_m);

@@ -61,6 +61,8 @@ Estimates predict_ahead(const Estimates& now, double t_target_s, vision::TeamCol
         out.ball->spin_vel_mps = out.ball->vel_mps;
         out.ball->height_m = std::max(0.0, p.z());
         out.ball->vz_mps = v.z();
+        out.ball->landing_m = h.landing_m();  // of the hop it is on by then
+        out.ball->landing_s = h.landing_s();
     } else if (out.ball) {
         // The ball's own model as estimated (slide, switch, roll); no walls this far ahead.
         BallParams p;

@@ -111,6 +111,18 @@ function drawBall(ctx, cam, b, faint) {
   ctx.globalAlpha = 1;
 }
 
+// A chipped ball in flight: a dashed line from its floor point to where it lands, and a
+// ring there with the ball's height beside it.
+function drawLanding(ctx, cam, b) {
+  const [x, y] = cam.toScreen(b.landing_m[0], b.landing_m[1]);
+  ctx.strokeStyle = COLORS.ball; ctx.lineWidth = 1.5; ctx.setLineDash([5, 4]);
+  line(ctx, cam, b.pos_m, b.landing_m);
+  ctx.setLineDash([]); ctx.lineWidth = 2;
+  ctx.beginPath(); ctx.arc(x, y, Math.max(6, 0.06 * cam.scale), 0, 2 * Math.PI); ctx.stroke();
+  ctx.fillStyle = COLORS.ball; ctx.font = "11px sans-serif";
+  ctx.fillText(`${(b.height_m * 100).toFixed(0)} cm`, x + 9, y - 9);
+}
+
 function cross(ctx, cam, p, size, color) {
   const [x, y] = cam.toScreen(p[0], p[1]);
   ctx.strokeStyle = color; ctx.lineWidth = 2; ctx.beginPath();
@@ -178,6 +190,7 @@ function drawFrame(ctx, cam, frame) {
     drawRobot(ctx, cam, r, COLORS[ours], roles.get(r.id) || null, false);
     if (telemetry.has(r.id)) drawTelemetry(ctx, cam, r, telemetry.get(r.id));
   }
+  if (s.ball && s.ball.landing_m) drawLanding(ctx, cam, s.ball);
   if (s.ball) drawBall(ctx, cam, s.ball, false);
 }
 

@@ -18,6 +18,20 @@ std::vector<Robot> robots(const tracker::TeamEstimates& team, const TeamFrame& f
     return out;
 }
 
+Ball ball(const tracker::BallEstimate& e, const TeamFrame& frame) {
+    Ball b;
+    b.pos_m = frame.point(e.pos_m);
+    b.vel_mps = frame.vector(e.vel_mps);
+    b.last_seen_s = e.last_seen_s;
+    if (!e.in_flight) return b;
+    b.height_m = e.height_m;
+    if (e.landing_m) {
+        b.landing_m = frame.point(*e.landing_m);
+        b.landing_s = e.landing_s;
+    }
+    return b;
+}
+
 // b - a in seconds; exact for any real pair of times, and no overflow for hostile ones.
 double seconds_between(std::int64_t a, std::int64_t b) {
     std::int64_t d = 0;
@@ -96,7 +110,7 @@ Snapshot build_snapshot(const SnapshotInputs& in) {
     if (in.estimates != nullptr) {
         const tracker::Estimates& e = *in.estimates;
         s.t_s = e.t_s;
-        if (e.ball) s.ball = Ball{frame.point(e.ball->pos_m), frame.vector(e.ball->vel_mps), e.ball->last_seen_s};
+        if (e.ball) s.ball = ball(*e.ball, frame);
         const vision::TeamColor theirs =
             in.our_color == vision::TeamColor::Yellow ? vision::TeamColor::Blue : vision::TeamColor::Yellow;
         s.ours = robots(e.team(in.our_color), frame);

@@ -199,7 +199,7 @@ TEST_GROUP(ChaseController){};
 
 TEST(ChaseController, DrivesAtTheBallInTheRobotFrameAndKicksWhenClose) {
     world::Snapshot s;
-    s.ball = world::Ball{{1.0, 0.0}, {0.0, 0.0}, 0.0};
+    s.ball = world::Ball{{1.0, 0.0}, {0.0, 0.0}, 0.0, 0.0, std::nullopt, std::nullopt};
     s.ours = {world::Robot{2, {0.0, 0.0}, std::numbers::pi / 2, {}, 0.0, 0.0},  // facing +y
               world::Robot{5, {0.9, 0.0}, 0.0, {}, 0.0, 0.0}};                  // 0.1 m away, facing it
     loop::ChaseController chase;

@@ -26,7 +26,14 @@ class Scene {
         return *this;
     }
     Scene& ball(double x, double y, double vx = 0.0, double vy = 0.0) {
-        s_.ball = world::Ball{{x, y}, {vx, vy}, s_.t_s};
+        s_.ball = world::Ball{{x, y}, {vx, vy}, s_.t_s, 0.0, std::nullopt, std::nullopt};
+        return *this;
+    }
+    // The ball (set before) chipped: this high now, landing at (x, y) in `in_s`.
+    Scene& flying(double height_m, double x, double y, double in_s) {
+        s_.ball->height_m = height_m;
+        s_.ball->landing_m = Eigen::Vector2d(x, y);
+        s_.ball->landing_s = s_.t_s + in_s;
         return *this;
     }
     Scene& no_ball() {

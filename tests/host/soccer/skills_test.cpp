@@ -229,6 +229,31 @@ TEST(Skills, ARollingBallIsInterceptedByThePaperMethodsPlan) {
     CHECK(in.kick.trigger == rd::codec::KickTrigger::WhenBallSensed);
 }
 
+// A chip pass over a robot of theirs to our receiver: the receiver goes to where the ball
+// comes down (a robot's depth beyond it), not to a meet on the floor line under the flight;
+// on the floor, the same ball is met by the rolling intercept.
+TEST(Skills, AChipPassIsMetWhereItLandsNotUnderItsFlight) {
+    Scene scene;
+    scene.ball(-1.0, 0.0, 4.0, 0.0).flying(0.6, 1.0, 0.0, 0.5).ours(8, 1.6, 0.3).theirs(3, 0.0, 0.0);
+    Frame f(scene);
+    f.team = {{8, SkillId::Receiver, {1.6, 0.3}}};
+    const Intent in = f.run(SkillId::Receiver, with(SkillId::Receiver, param::kReceiverSlot, 1), 8);
+    CHECK(in.wants_ball);
+    DOUBLES_EQUAL(1.0 + 0.09 + 0.0215 + 0.03, in.target_m.x(), 1e-9);
+    DOUBLES_EQUAL(0.0, in.target_m.y(), 1e-9);
+    CHECK_FALSE(in.velocity_mps.has_value());  // the planner's way there, not an intercept command
+    CHECK(in.intercept.has_value());
+    DOUBLES_EQUAL(0.5, in.intercept->t_s, 1e-12);
+    CHECK(in.kick.trigger == rd::codec::KickTrigger::WhenBallSensed);
+    Scene floor;
+    floor.ball(-1.0, 0.0, 4.0, 0.0).ours(8, 1.6, 0.3).theirs(3, 0.0, 0.0);
+    Frame g(floor);
+    g.team = f.team;
+    const Intent rolling = g.run(SkillId::Receiver, with(SkillId::Receiver, param::kReceiverSlot, 1), 8);
+    CHECK(rolling.velocity_mps.has_value());
+    CHECK((rolling.target_m - in.target_m).norm() > 0.05);
+}
+
 TEST(Skills, ReceiversTakeDistinctOpenSpotsAndFaceTheBall) {
     Scene scene;
     scene.ball(0.0, 0.0).ours(1, 1.0, 1.0).ours(2, 1.0, -1.0).theirs(3, 2.0, 0.0);

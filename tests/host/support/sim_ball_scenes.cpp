@@ -70,6 +70,7 @@ SimBallScene run(const SimSceneOptions& o, const Setup& setup, double duration_s
         }
         if (d.value().detection) s.frames.push_back(*d.value().detection);
     }
+    s.packets = std::move(out);
     return s;
 }
 

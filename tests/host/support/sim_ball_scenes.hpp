@@ -12,6 +12,7 @@
 
 #include "accuracy.hpp"
 #include "rd/sim/physics.hpp"
+#include "rd/sim/vision_emitter.hpp"
 #include "rd/tracker/tracker.hpp"
 #include "rd/vision/types.hpp"
 
@@ -35,6 +36,7 @@ struct Touchdown {
 struct SimBallScene {
     vision::VisionPacket geometry;               // field, cameras, ball models, as decoded
     std::vector<vision::DetectionFrame> frames;  // in delivery order
+    std::vector<sim::OutgoingPacket> packets;    // the emitter's bytes (geometry and detections), in order
     std::vector<sim::BallState> truth;           // every 1 ms from t = 0
     std::vector<double> kicks_s;
     std::vector<Touchdown> touchdowns;

@@ -6,7 +6,7 @@ rd_add_cpputest(tracker_tests GROUPS BallMotion BallTracker BallFlight RobotFilt
     WorldTracking)
 
 # Against the built-in simulator's ground truth (Bullet): the issue's targets as tests.
-add_executable(tracker_sim_tests sim_tracking_test.cpp)
-target_link_libraries(tracker_sim_tests PRIVATE rd_sim_testkit rd_perception_test_main rd_cpputest)
+add_executable(tracker_sim_tests sim_tracking_test.cpp sim_snapshot_test.cpp)
+target_link_libraries(tracker_sim_tests PRIVATE rd_sim_testkit rd_perception rd_perception_test_main rd_cpputest)
 rd_target_defaults(tracker_sim_tests)
-rd_add_cpputest(tracker_sim_tests GROUPS SimTracking)
+rd_add_cpputest(tracker_sim_tests GROUPS SimTracking SimSnapshot)

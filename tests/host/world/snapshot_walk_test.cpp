@@ -88,7 +88,7 @@ world::Snapshot full_snapshot() {
     s.t_s = 12.28;
     s.our_color = vision::TeamColor::Blue;
     s.flipped = true;
-    s.ball = world::Ball{{1.5, -0.25}, {2.0, 0.5}, 12.24};
+    s.ball = world::Ball{{1.5, -0.25}, {2.0, 0.5}, 12.24, 0.4, Eigen::Vector2d(2.5, 0.0), 12.6};
     s.ours = {robot(1, -2.0), robot(3, -1.0)};
     s.theirs = {robot(0, 2.0)};
     s.field = field();
@@ -304,6 +304,9 @@ TEST(SnapshotWalk, JsonNamesEveryFieldTheWalkVisits) {
     CHECK(json.starts_with("{\"sequence\":41,\"receive_ns\":1700000000123456789,\"t_capture_s\":12.25,"));
     CHECK(json.find("\"our_color\":\"blue\"") != std::string::npos);
     CHECK(json.find("\"ball\":{\"pos_m\":[1.5,-0.25],") != std::string::npos);
+    // The chip's keys after the ones other tools read (unchanged, in their order).
+    CHECK(json.find("\"ball\":{\"pos_m\":[1.5,-0.25],\"vel_mps\":[2,0.5],\"last_seen_s\":12.24,\"height_m\":0.4,"
+                    "\"landing_m\":[2.5,0],\"landing_s\":12.6}") != std::string::npos);
     CHECK(json.find("\"name\":\"Blue \\\"Team\\\"\"") != std::string::npos);
     CHECK(json.find("\"stage_time_left_us\":-3000000000") != std::string::npos);
     CHECK(json.find("\"kicker_state\":\"armed\"") != std::string::npos);
@@ -318,6 +321,9 @@ TEST(SnapshotWalk, JsonNamesEveryFieldTheWalkVisits) {
     const std::string e = world::to_json(empty);
     CHECK(e.find("\"ball\":null,\"ours\":[],\"theirs\":[]") != std::string::npos);
     CHECK(e.find("\"last_message\":null") != std::string::npos);
+    world::Snapshot rolling;
+    rolling.ball = world::Ball{};  // on the floor: no landing
+    CHECK(world::to_json(rolling).find("\"height_m\":0,\"landing_m\":null,\"landing_s\":null}") != std::string::npos);
 }
 
 TEST(SnapshotWalk, JsonStringsAreAlwaysValid) {

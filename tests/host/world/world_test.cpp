@@ -94,6 +94,37 @@ TEST(BuildSnapshot, YellowDefendingPlusXIsFlipped) {
     CHECK(in.game.ball_at_kick_m->x() == 1.0);  // the input is left alone
 }
 
+// A chip in flight: its height as it is, its landing point turned with the frame, the
+// landing time kept; rolling again, neither.
+TEST(BuildSnapshot, ChipHeightAndLandingPointInTheTeamFrame) {
+    auto e = estimates();
+    e.ball->in_flight = true;
+    e.ball->height_m = 0.35;
+    e.ball->landing_m = Eigen::Vector2d(2.5, 1.5);
+    e.ball->landing_s = 5.4;
+    const auto msg = referee_message(false);  // yellow (us) on +x: flipped
+    world::SnapshotInputs in;
+    in.estimates = &e;
+    in.referee = &msg;
+    in.our_color = TeamColor::Yellow;
+    const world::Snapshot s = world::build_snapshot(in);
+    CHECK(s.flipped);
+    DOUBLES_EQUAL(0.35, s.ball->height_m, 0.0);
+    DOUBLES_EQUAL(-2.5, s.ball->landing_m->x(), 0.0);
+    DOUBLES_EQUAL(-1.5, s.ball->landing_m->y(), 0.0);
+    DOUBLES_EQUAL(5.4, *s.ball->landing_s, 0.0);
+    DOUBLES_EQUAL(-1.0, s.ball->pos_m.x(), 0.0);  // its floor point, turned alike
+    in.our_color = TeamColor::Blue;               // blue on -x: not flipped
+    const world::Snapshot same = world::build_snapshot(in);
+    DOUBLES_EQUAL(2.5, same.ball->landing_m->x(), 0.0);
+    DOUBLES_EQUAL(1.5, same.ball->landing_m->y(), 0.0);
+    e.ball->in_flight = false;  // down again (the tracker may leave the old values)
+    const world::Snapshot down = world::build_snapshot(in);
+    DOUBLES_EQUAL(0.0, down.ball->height_m, 0.0);
+    CHECK_FALSE(down.ball->landing_m.has_value());
+    CHECK_FALSE(down.ball->landing_s.has_value());
+}
+
 TEST(BuildSnapshot, RefereeEventsAndFieldMarkingsComeInTheTeamFrame) {
     auto msg = referee_message(false);  // yellow (us) defends +x: flipped
     referee::GameEvent e;

@@ -25,6 +25,10 @@ struct Situation {
     bool ball_seen = false;
     Eigen::Vector2d ball_m{0.0, 0.0};  // the tracked ball, else the field centre
     Eigen::Vector2d ball_vel_mps{0.0, 0.0};
+    // A chipped ball in flight: its height, and where and in how long it lands (none on the floor).
+    double ball_height_m = 0.0;
+    std::optional<Eigen::Vector2d> ball_landing_m;
+    double ball_lands_in_s = 0.0;
     Possession possession = Possession::Loose;
     std::optional<std::uint8_t> our_nearest_id;  // nearest to the ball, goalkeeper included
     std::optional<std::uint8_t> their_nearest_id;

@@ -21,9 +21,14 @@
 namespace rd::world {
 
 struct Ball {
-    Eigen::Vector2d pos_m{0.0, 0.0};
+    Eigen::Vector2d pos_m{0.0, 0.0};  // in flight: the floor point under its centre
     Eigen::Vector2d vel_mps{0.0, 0.0};
     double last_seen_s = 0.0;
+    // A chipped ball in flight (both landing fields present only then): its centre's
+    // height above a ball on the floor, and where and when (vision clock) it next lands.
+    double height_m = 0.0;
+    std::optional<Eigen::Vector2d> landing_m;
+    std::optional<double> landing_s;
 };
 
 struct Robot {

@@ -331,10 +331,13 @@ struct Fields<Ball> {
     static constexpr bool kStruct = true;
     template <typename V, typename S>
     static void walk(V& v, S& s) {
-        auto& [pos_m, vel_mps, last_seen_s] = s;
+        auto& [pos_m, vel_mps, last_seen_s, height_m, landing_m, landing_s] = s;
         visit(v, "pos_m", pos_m);
         visit(v, "vel_mps", vel_mps);
         visit(v, "last_seen_s", last_seen_s);
+        visit(v, "height_m", height_m);
+        visit(v, "landing_m", landing_m);
+        visit(v, "landing_s", landing_s);
     }
 };
 
