@@ -55,9 +55,10 @@ void print_radio(const radio::LoopRadio& link) {
     const auto s = link.stats();
     fmt::print(
         "radio {}: batches sent {} refused {}; modem delivered {}, no answer {}, no reply {}, replaced {}; "
-        "telemetry {} (dropped {}), other frames {}\n",
+        "telemetry {} (dropped {}), other frames {}; simulator reports {}, damaged {}\n",
         link.describe(), s.batches_sent, s.batches_refused, s.radio.delivered, s.radio.no_answer, s.radio.no_reply,
-        s.radio.replaced, s.telemetry, s.telemetry_dropped, s.other_frames);
+        s.radio.replaced, s.telemetry, s.telemetry_dropped, s.other_frames, s.simulator_reports,
+        s.radio.receive_errors);
 }
 
 void print_notices(radio::LoopRadio& link) {
@@ -288,6 +289,8 @@ int run_replay(const ReplayOptions& options, config::HostConfig host) {
         fmt::print("ours: telemetry {} (refused {}), recorded batches {} (refused {})\n", s.telemetry,
                    st.telemetry_refused, s.batches, st.records_refused);
     }
+    if (s.simulator_reports > 0)
+        fmt::print("ours: simulator reports {} (refused {})\n", s.simulator_reports, st.simulator_reports_refused);
     const int batches = controller ? print_batches(s, st, options.soccer.controller) : 0;
     // On stderr: stdout is a function of the log, the same every run.
     fmt::print(stderr, "rd replay: {} records in {:.3f} s\n", s.records, elapsed_s);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "rd/codec/telemetry_frame.hpp"
+#include "rd/perception/simulator_feedback.hpp"
 #include "rd/log/rd_record_types.hpp"
 #include "rd/world/digest.hpp"
 
@@ -67,6 +68,12 @@ Result<Ok, LoopError> HostLoop::step(const Packet& packet) {
         case PacketKind::Telemetry:
             on_telemetry(packet);
             return record(packet.receive_ns, log::kRdTelemetry, packet.bytes);
+        case PacketKind::GrsimStatus:
+            on_simulator_feedback(packet);
+            return record(packet.receive_ns, log::kRdGrsimStatus, packet.bytes);
+        case PacketKind::RobotFeedback:
+            on_simulator_feedback(packet);
+            return record(packet.receive_ns, log::kRdRobotFeedback, packet.bytes);
         case PacketKind::RecordedBatch: break;
     }
     return Ok{};
@@ -200,6 +207,16 @@ void HostLoop::on_telemetry(const Packet& packet) {
         return;
     }
     parts_.pipeline.on_telemetry(packet.receive_ns, t);
+}
+
+void HostLoop::on_simulator_feedback(const Packet& packet) {
+    auto reports = packet.kind == PacketKind::GrsimStatus ? perception::decode_grsim_status(packet.bytes)
+                                                          : perception::decode_robot_feedback(packet.bytes);
+    if (!reports) {
+        ++stats_.simulator_reports_refused;
+        return;
+    }
+    parts_.pipeline.on_simulator_reports(packet.receive_ns, reports.value());
 }
 
 }  // namespace rd::loop

@@ -36,6 +36,8 @@ Classified classify(const log::Record& r) {
     }
     if (r.type == static_cast<std::int32_t>(log::kRdTelemetry)) return packet(PacketKind::Telemetry);
     if (r.type == static_cast<std::int32_t>(log::kRdCommandBatch)) return packet(PacketKind::RecordedBatch);
+    if (r.type == static_cast<std::int32_t>(log::kRdGrsimStatus)) return packet(PacketKind::GrsimStatus);
+    if (r.type == static_cast<std::int32_t>(log::kRdRobotFeedback)) return packet(PacketKind::RobotFeedback);
     return {};
 }
 
@@ -75,6 +77,8 @@ Result<SourceStatus, SourceError> LogSource::next(Packet& out, int /*wait_ms: a 
             case PacketKind::Referee: ++stats_.referee; break;
             case PacketKind::Telemetry: ++stats_.telemetry; break;
             case PacketKind::RecordedBatch: ++stats_.batches; break;
+            case PacketKind::GrsimStatus:
+            case PacketKind::RobotFeedback: ++stats_.simulator_reports; break;
         }
         if (clock_ != nullptr) clock_->set(r.receive_ns);
         out.receive_ns = r.receive_ns;

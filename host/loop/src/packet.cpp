@@ -9,6 +9,8 @@ std::string_view name(PacketKind kind) {
         case PacketKind::Referee: return "referee";
         case PacketKind::Telemetry: return "telemetry";
         case PacketKind::RecordedBatch: return "recorded-batch";
+        case PacketKind::GrsimStatus: return "grsim-status";
+        case PacketKind::RobotFeedback: return "robot-feedback";
     }
     return "?";
 }

@@ -56,6 +56,7 @@ std::shared_ptr<const world::Snapshot> Pipeline::on_vision(std::int64_t receive_
     in.ball_models = ball_models_;
     in.vision_source = vision_source_;
     in.telemetry = telemetry_;
+    in.simulator = simulator_;
     in.flipped_markings = flipped_markings_;
     in.detection = &frame;
     ++stats_.snapshots;
@@ -112,6 +113,24 @@ void Pipeline::on_telemetry(std::int64_t receive_ns, const codec::Telemetry& tel
     }
     ++stats_.telemetry_accepted;
     telemetry_[telemetry.robot_id] = world::TelemetryReport{receive_ns, telemetry};
+}
+
+void Pipeline::on_simulator_reports(std::int64_t receive_ns, std::span<const SimulatorReport> reports) {
+    for (const SimulatorReport& r : reports) {
+        if (r.robot_id >= simulator_.size()) {  // the decoder refuses them; a caller might not use it
+            ++stats_.simulator_reports_refused;
+            continue;
+        }
+        ++stats_.simulator_reports_accepted;
+        auto& state = simulator_[r.robot_id];
+        if (!state) state.emplace();
+        state->receive_ns = receive_ns;
+        if (r.ball_contact) state->ball_contact = r.ball_contact;
+        if (r.kick) {
+            state->last_kick = r.kick;
+            state->last_kick_ns = receive_ns;
+        }
+    }
 }
 
 }  // namespace rd::perception

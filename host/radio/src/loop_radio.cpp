@@ -20,6 +20,13 @@ Result<Ok, loop::SinkError> LoopRadio::send(const loop::CommandBatch& batch) {
 }
 
 void LoopRadio::on_frame(const ReceivedFrame& frame) {
+    if (frame.origin != FrameOrigin::Robot) {
+        ++simulator_reports_;
+        const auto kind =
+            frame.origin == FrameOrigin::GrsimStatus ? loop::PacketKind::GrsimStatus : loop::PacketKind::RobotFeedback;
+        (void)telemetry_.push({frame.at_ns, kind, frame.bytes});  // decoded, or refused and counted, by the loop
+        return;
+    }
     codec::FrameHeader header{};
     if (codec::read_envelope(frame.bytes, header) != codec::DecodeError::Ok ||
         header.type != codec::FrameType::Telemetry) {
@@ -35,6 +42,7 @@ LoopRadioStats LoopRadio::stats() const {
     s.batches_sent = batches_sent_.load();
     s.batches_refused = batches_refused_.load();
     s.telemetry = telemetry_count_.load();
+    s.simulator_reports = simulator_reports_.load();
     s.telemetry_dropped = telemetry_.dropped();
     s.other_frames = other_frames_.load();
     s.radio = thread_.stats();

@@ -30,11 +30,20 @@ Result<std::unique_ptr<Radio>, PortError> open_radio(const RadioUri& uri) {
             const std::uint16_t p = uri.port != 0 ? uri.port : (*uri.yellow ? 10302 : 10301);
             auto udp = open_udp(uri.host, p);
             if (!udp) return fail(udp.error(), udp.message());
+            std::unique_ptr<SerialPort> status;
+            const std::uint16_t status_port = uri.status_port.value_or(*uri.yellow ? 30012 : 30011);
+            if (uri.kind == UriKind::Grsim && status_port != 0) {
+                auto l = open_udp_listener(status_port);
+                if (!l)
+                    return fail(l.error(), "--radio " + uri.text + ": grSim's robot status: " + l.message() +
+                                               " (another client of this team? status-port=N, or 0 not to read it)");
+                status = std::move(l.value());
+            }
             SimulatorRadioConfig c;
             c.protocol = uri.kind == UriKind::Grsim ? SimulatorProtocol::Grsim : SimulatorProtocol::SimulationProtocol;
             c.yellow = *uri.yellow;
             c.chip_angle_deg = uri.chip_angle_deg;
-            return std::unique_ptr<Radio>(std::make_unique<SimulatorRadio>(std::move(udp.value()), c));
+            return std::unique_ptr<Radio>(std::make_unique<SimulatorRadio>(std::move(udp.value()), std::move(status), c));
         }
         case UriKind::Sim: {
             robot::DeskOptions d;

@@ -2,16 +2,30 @@
 
 #include "rd/codec/command_frame.hpp"
 #include "rd/radio/simulator_commands.hpp"
+#include "grsim_robotstatus.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
 
 namespace rd::radio {
 
-SimulatorRadio::SimulatorRadio(std::unique_ptr<SerialPort> port, const SimulatorRadioConfig& config)
-    : port_(std::move(port)), config_(config) {}
+namespace {
+
+constexpr int kMaxStatusPerPoll = 64;  // grSim sends at most one per team and step
+
+bool is_robots_status(std::span<const std::uint8_t> bytes) {
+    proto::Robots_Status m;
+    return m.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size())) && m.IsInitialized();
+}
+
+}  // namespace
+
+SimulatorRadio::SimulatorRadio(std::unique_ptr<SerialPort> port, std::unique_ptr<SerialPort> status,
+                               const SimulatorRadioConfig& config)
+    : port_(std::move(port)), status_(std::move(status)), config_(config) {}
 
 std::string SimulatorRadio::describe() const {
     return std::string(config_.protocol == SimulatorProtocol::Grsim ? "grSim commands" : "simulation protocol") +
-           " to " + port_->describe() + " (" + (config_.yellow ? "yellow" : "blue") + ")";
+           " to " + port_->describe() + " (" + (config_.yellow ? "yellow" : "blue") + ")" +
+           (status_ ? ", robot status on " + status_->describe() : std::string());
 }
 
 SendId SimulatorRadio::send_command(std::span<const std::uint8_t> frame) {
@@ -63,24 +77,49 @@ Result<Ok, RadioError> SimulatorRadio::poll(std::int64_t now_ns, int wait_ms, Ra
         }
         wait_ms = 0;  // look for an answer, do not wait for one
     }
-    auto r = port_->read(buffer_, wait_ms);
+    // grSim answers nothing on the command socket (reading it tells whether anything
+    // listens there); its robot status comes to the status port, so that is where to wait.
+    auto r = port_->read(buffer_, status_ ? 0 : wait_ms);
     if (!r)
         return fail(RadioError::Port, r.error() == PortError::NotFound
                                           ? describe() + ": nothing listens there (is the simulator running?)"
                                           : r.message());
-    if (r.value() == 0 || config_.protocol != SimulatorProtocol::SimulationProtocol) return Ok{};
-    stats_.bytes_in += r.value();
+    if (r.value() > 0 && config_.protocol == SimulatorProtocol::SimulationProtocol)
+        on_response(std::span(buffer_).first(r.value()), now_ns, out);
+    if (status_) read_status(now_ns, wait_ms, out);
+    return Ok{};
+}
+
+void SimulatorRadio::on_response(std::span<const std::uint8_t> bytes, std::int64_t now_ns, RadioEvents& out) {
+    stats_.bytes_in += bytes.size();
     proto::RobotControlResponse response;
-    if (!response.ParsePartialFromArray(buffer_.data(), static_cast<int>(r.value())) || !response.IsInitialized()) {
+    if (!response.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size())) || !response.IsInitialized()) {
         ++stats_.receive_errors;
-        return Ok{};
+        return;
     }
     ++stats_.replies_accepted;
     for (const auto& e : response.errors()) {
         std::string text = describe() + ": " + e.code() + ": " + e.message();
         if (text != last_notice_) out.notices.push_back(last_notice_ = std::move(text));
     }
-    return Ok{};
+    if (response.feedback_size() == 0) return;
+    ++stats_.frames_received;
+    out.frames.push_back({now_ns, 0, {bytes.begin(), bytes.end()}, FrameOrigin::RobotFeedback});
+}
+
+void SimulatorRadio::read_status(std::int64_t now_ns, int wait_ms, RadioEvents& out) {
+    for (int i = 0; i < kMaxStatusPerPoll; ++i) {
+        auto r = status_->read(buffer_, i == 0 ? wait_ms : 0);
+        if (!r || r.value() == 0) return;
+        const std::span<const std::uint8_t> bytes(buffer_.data(), r.value());
+        stats_.bytes_in += bytes.size();
+        if (!is_robots_status(bytes)) {  // counted, and the next one read
+            ++stats_.receive_errors;
+            continue;
+        }
+        ++stats_.frames_received;
+        out.frames.push_back({now_ns, 0, {bytes.begin(), bytes.end()}, FrameOrigin::GrsimStatus});
+    }
 }
 
 }  // namespace rd::radio

@@ -1,4 +1,5 @@
 #include <netdb.h>
+#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -45,7 +46,47 @@ class UdpPort final : public SerialPort {
     std::string where_;
 };
 
+class UdpListener final : public SerialPort {
+   public:
+    UdpListener(int fd, std::uint16_t port) : fd_(fd), port_(port) {}
+    ~UdpListener() override { ::close(fd_); }
+    UdpListener(const UdpListener&) = delete;
+    UdpListener& operator=(const UdpListener&) = delete;
+
+    Result<std::size_t, PortError> read(std::span<std::uint8_t> out, int wait_ms) override {
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, wait_ms) <= 0) return std::size_t{0};
+        const ssize_t n = ::recv(fd_, out.data(), out.size(), 0);
+        return n > 0 ? static_cast<std::size_t>(n) : std::size_t{0};
+    }
+    Result<Ok, PortError> write(std::span<const std::uint8_t> /*bytes*/) override {
+        return fail(PortError::Unsupported, describe() + ": a listening port does not send");
+    }
+    std::string describe() const override { return "udp:*:" + std::to_string(port_); }
+
+   private:
+    int fd_;
+    std::uint16_t port_;
+};
+
 }  // namespace
+
+Result<std::unique_ptr<SerialPort>, PortError> open_udp_listener(std::uint16_t port) {
+    const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(port);
+    a.sin_addr.s_addr = htonl(INADDR_ANY);
+    const bool ok = fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+    const int e = errno;
+    if (!ok) {
+        if (fd >= 0) ::close(fd);
+        const std::string where = "udp:*:" + std::to_string(port);
+        if (e == EADDRINUSE) return fail(PortError::Busy, where + ": another program listens there");
+        return fail(PortError::Io, where + ": " + std::strerror(e));
+    }
+    return std::unique_ptr<SerialPort>(std::make_unique<UdpListener>(fd, port));
+}
 
 Result<std::unique_ptr<SerialPort>, PortError> open_udp(const std::string& host, std::uint16_t port) {
     const std::string where = host + ":" + std::to_string(port);

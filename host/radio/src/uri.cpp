@@ -104,8 +104,13 @@ Result<RadioUri, UriError> parse_radio_uri(std::string_view text) {
         } else if (simulator && key == "chip-angle") {
             problem = need(decimal(value, u.chip_angle_deg) && u.chip_angle_deg > 0.0 && u.chip_angle_deg < 90.0,
                            "chip-angle is between 0 and 90 degrees");
+        } else if (u.kind == UriKind::Grsim && key == "status-port") {
+            std::uint16_t port = 0;
+            problem = need(number(value, port), "status-port is 0..65535 (0: do not listen)");
+            u.status_port = port;
         } else if (simulator) {
-            problem = "unknown option '" + std::string(key) + "' (team, chip-angle)";
+            problem = "unknown option '" + std::string(key) + "' (team, chip-angle" +
+                      (u.kind == UriKind::Grsim ? ", status-port)" : ")");
         } else if (key == "baud") {
             problem = need(number(value, u.baud) && u.baud >= 300 && u.baud <= 4000000, "baud is 300..4000000");
         } else if (key == "cable") {

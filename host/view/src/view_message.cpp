@@ -3,17 +3,10 @@
 #include "rd/world/json_writer.hpp"
 #include "rd/world/snapshot_walk.hpp"
 
-// Labels of the enums the decision holds, where argument-dependent lookup finds them.
+// Labels of the enums the decision holds, where argument-dependent lookup finds them
+// (the kick kind's is json_writer.hpp's, the snapshot's telemetry has one too).
 // (Not in an unnamed namespace: argument-dependent lookup does not look inside one.)
 namespace rd::codec {
-static std::string_view label(KickKind k) {
-    switch (k) {
-        case KickKind::None: return "none";
-        case KickKind::Straight: return "straight";
-        case KickKind::Chip: return "chip";
-    }
-    return "unknown";
-}
 static std::string_view label(KickTrigger t) {
     return t == KickTrigger::Now ? "now" : t == KickTrigger::WhenBallSensed ? "when-ball-sensed" : "unknown";
 }

@@ -158,12 +158,15 @@ function drawDecision(ctx, cam, debug) {
 
 // Per-robot telemetry beside each robot of ours: the capacitor's charge (a bar, full at the
 // wire's 255 V), the ball sensed (a white dot at its front), faults (a red ring), an old
-// report (grey bar).
+// report (grey bar). A simulator reports no capacitor or faults: no bar, no ring; and its
+// reports come when something changes, so their age is no sign of a silent robot.
 function drawTelemetry(ctx, cam, robot, t) {
   const [x, y] = cam.toScreen(robot.pos_m[0], robot.pos_m[1]);
   const rad = Math.max(4, ROBOT_RADIUS_M * cam.scale), w = 2 * rad;
-  ctx.fillStyle = "#000"; ctx.fillRect(x - rad, y - rad - 6, w, 4);
-  ctx.fillStyle = t.age_s > 0.5 ? "#888" : "#ff7a00"; ctx.fillRect(x - rad, y - rad - 6, w * Math.min(1, t.capacitor_V / 255), 4);
+  if (t.capacitor_V !== null && t.capacitor_V !== undefined) {
+    ctx.fillStyle = "#000"; ctx.fillRect(x - rad, y - rad - 6, w, 4);
+    ctx.fillStyle = t.age_s > 0.5 ? "#888" : "#ff7a00"; ctx.fillRect(x - rad, y - rad - 6, w * Math.min(1, t.capacitor_V / 255), 4);
+  }
   if (t.faults) { ctx.strokeStyle = "#ff2020"; ctx.lineWidth = 2; ctx.beginPath(); ctx.arc(x, y, rad + 3, 0, 2 * Math.PI); ctx.stroke(); }
   if (t.ball_sensed) {
     const a = cam.angle(robot.theta_rad || 0);

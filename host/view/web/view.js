@@ -104,12 +104,20 @@ function showRobot(f) {
   plots.velocity.add(t, [cmd ? cmd.vx_mps : null, mx, cmd ? cmd.vy_mps : null, my]);
   const tel = f.snapshot.telemetry.find((x) => x.id === id);
   plots.capacitor.add(t, [tel ? tel.capacitor_V : null]);
-  const rows = tel ? [["capacitor", `${tel.capacitor_V.toFixed(1)} V`], ["battery", `${tel.battery_V.toFixed(2)} V`],
-    ["ball sensed", tel.ball_sensed ? "yes" : "no"], ["kicker", tel.kicker_state], ["faults", `0x${tel.faults.toString(16)}`],
-    ["link", `${Math.round(tel.link_quality * 100)} %`], ["age", `${(tel.age_s * 1000).toFixed(0)} ms`]] : [["telemetry", "none"]];
+  const rows = tel ? telemetryRows(tel) : [["telemetry", "none"]];
   const role = f.decision ? f.decision.debug.robots.find((r) => r.id === id) : null;
   if (role) rows.unshift(["role", `${role.role || "-"} / ${role.skill}`]);
   $("telemetry").innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td>${v}</td></tr>`).join("");
+}
+
+// A robot reports every field; a simulator only some (the rest null: "-", not made up).
+function telemetryRows(tel) {
+  const shown = (v, f) => (v === null || v === undefined ? "-" : f(v));
+  const kick = tel.last_kick ? `${tel.last_kick.kind}, ${tel.last_kick.age_s.toFixed(1)} s ago` : "-";
+  return [["source", tel.source], ["capacitor", shown(tel.capacitor_V, (v) => `${v.toFixed(1)} V`)],
+    ["battery", shown(tel.battery_V, (v) => `${v.toFixed(2)} V`)], ["ball sensed", shown(tel.ball_sensed, (v) => (v ? "yes" : "no"))],
+    ["kicker", shown(tel.kicker_state, (v) => v)], ["last kick", kick], ["faults", shown(tel.faults, (v) => `0x${v.toString(16)}`)],
+    ["link", shown(tel.link_quality, (v) => `${Math.round(v * 100)} %`)], ["age", `${(tel.age_s * 1000).toFixed(0)} ms`]];
 }
 
 function onFrame(f) {

@@ -1,5 +1,7 @@
 #include "rd/world/build_snapshot.hpp"
 
+#include <algorithm>
+
 #include "rd/world/team_frame.hpp"
 
 namespace rd::world {
@@ -39,27 +41,49 @@ double seconds_between(std::int64_t a, std::int64_t b) {
     return static_cast<double>(d) * 1e-9;
 }
 
-std::vector<RobotTelemetry> telemetry(std::span<const std::optional<TelemetryReport>> reports,
-                                      std::int64_t snapshot_ns) {
+RobotTelemetry from_robot(std::uint8_t id, const TelemetryReport& report, std::int64_t snapshot_ns) {
+    const codec::Telemetry& t = report.frame;
+    RobotTelemetry r;
+    r.id = id;
+    r.source = TelemetrySource::Robot;
+    r.sequence = t.sequence;
+    r.battery_V = t.battery_V;
+    r.capacitor_V = t.capacitor_V;
+    r.ir_pairs_blocked = t.ir_pairs_blocked;
+    r.ball_sensed = t.ball_detected;
+    r.kicker_state = t.kicker_state;
+    r.wheel_speed_radps.emplace();
+    for (std::size_t w = 0; w < codec::kWheelCount; ++w) (*r.wheel_speed_radps)[w] = t.wheel_speed_radps[w];
+    r.faults = t.faults;
+    r.last_command_sequence = t.last_command_sequence;
+    r.link_quality = t.link_quality;
+    r.receive_ns = report.receive_ns;
+    r.age_s = seconds_between(r.receive_ns, snapshot_ns);
+    return r;
+}
+
+RobotTelemetry from_simulator(std::uint8_t id, const SimulatorReportState& report, std::int64_t snapshot_ns) {
+    RobotTelemetry r;
+    r.id = id;
+    r.source = TelemetrySource::Simulator;
+    r.ball_sensed = report.ball_contact;
+    if (report.last_kick)
+        r.last_kick = KickSeen{*report.last_kick, report.last_kick_ns, seconds_between(report.last_kick_ns, snapshot_ns)};
+    r.receive_ns = report.receive_ns;
+    r.age_s = seconds_between(r.receive_ns, snapshot_ns);
+    return r;
+}
+
+std::vector<RobotTelemetry> telemetry(const SnapshotInputs& in) {
     std::vector<RobotTelemetry> out;
-    for (std::size_t id = 0; id < reports.size(); ++id) {
-        if (!reports[id]) continue;
-        const codec::Telemetry& t = reports[id]->frame;
-        RobotTelemetry r;
-        r.id = static_cast<std::uint8_t>(id);
-        r.sequence = t.sequence;
-        r.battery_V = t.battery_V;
-        r.capacitor_V = t.capacitor_V;
-        r.ir_pairs_blocked = t.ir_pairs_blocked;
-        r.ball_sensed = t.ball_detected;
-        r.kicker_state = t.kicker_state;
-        for (std::size_t w = 0; w < codec::kWheelCount; ++w) r.wheel_speed_radps[w] = t.wheel_speed_radps[w];
-        r.faults = t.faults;
-        r.last_command_sequence = t.last_command_sequence;
-        r.link_quality = t.link_quality;
-        r.receive_ns = reports[id]->receive_ns;
-        r.age_s = seconds_between(r.receive_ns, snapshot_ns);
-        out.push_back(r);
+    const std::size_t n = std::max(in.telemetry.size(), in.simulator.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto id = static_cast<std::uint8_t>(i);
+        if (i < in.telemetry.size() && in.telemetry[i]) {
+            out.push_back(from_robot(id, *in.telemetry[i], in.receive_ns));
+        } else if (i < in.simulator.size() && in.simulator[i]) {
+            out.push_back(from_simulator(id, *in.simulator[i], in.receive_ns));
+        }
     }
     return out;
 }
@@ -137,7 +161,7 @@ Snapshot build_snapshot(const SnapshotInputs& in) {
     s.cameras = in.cameras;
     s.ball_models = in.ball_models;
     s.vision_source = in.vision_source;
-    s.telemetry = telemetry(in.telemetry, in.receive_ns);
+    s.telemetry = telemetry(in);
     if (in.detection != nullptr) s.detections = detections(*in.detection, frame, in.our_color);
     return s;
 }

@@ -50,6 +50,8 @@ log::MessageType type_of(loop::PacketKind k) {
         case loop::PacketKind::Referee: return log::MessageType::Referee2013;
         case loop::PacketKind::Telemetry: return log::kRdTelemetry;
         case loop::PacketKind::RecordedBatch: return log::kRdCommandBatch;
+        case loop::PacketKind::GrsimStatus: return log::kRdGrsimStatus;
+        case loop::PacketKind::RobotFeedback: return log::kRdRobotFeedback;
     }
     return log::MessageType::Unknown;
 }

@@ -238,8 +238,8 @@ TEST(HostLoop, TelemetryOfOurTeamGoesIntoTheSnapshots) {
         const auto& t = last->telemetry[id];
         LONGS_EQUAL(id, t.id);
         CHECK(t.age_s >= 0.0 && t.age_s < 0.06);  // robots report every 50 ms
-        CHECK(t.battery_V > 15.0 && t.battery_V <= 16.0);
-        DOUBLES_EQUAL(0.98, t.link_quality, 0.005);
+        CHECK(*t.battery_V > 15.0 && *t.battery_V <= 16.0);
+        DOUBLES_EQUAL(0.98, *t.link_quality, 0.005);
     }
 }
 

@@ -54,6 +54,12 @@ TEST(RadioUri, OtherSimulators) {
     CHECK(message("grsim:host:0").find("port 1..65535") != std::string::npos);
     CHECK(message("simctl:?chip-angle=90").find("between 0 and 90") != std::string::npos);
     CHECK(message("grsim:?baud=9600").find("unknown option 'baud'") != std::string::npos);
+    // Where grSim's robot status is read: its port for the team unless told (0: not read).
+    CHECK_FALSE(g.value().status_port.has_value());
+    LONGS_EQUAL(40012, *parse_radio_uri("grsim:?team=yellow&status-port=40012").value().status_port);
+    LONGS_EQUAL(0, *parse_radio_uri("grsim:?status-port=0").value().status_port);
+    CHECK(message("grsim:?status-port=70000").find("status-port is 0..65535") != std::string::npos);
+    CHECK(message("simctl:?status-port=1").find("unknown option 'status-port'") != std::string::npos);
 }
 
 TEST(RadioUri, MistakesAreNamed) {

@@ -123,7 +123,7 @@ TEST(SimulatorRadio, RobotControlByFieldNumber) {
 TEST(SimulatorRadio, OneDatagramPerFrameTheNewestWins) {
     auto socket = std::make_unique<FakeSocket>();
     FakeSocket& s = *socket;
-    radio::SimulatorRadio r(std::move(socket), {radio::SimulatorProtocol::Grsim, false, 63.4});
+    radio::SimulatorRadio r(std::move(socket), nullptr, {radio::SimulatorProtocol::Grsim, false, 63.4});
     const radio::SendId first = r.send_command(encoded(two_robots()));
     codec::CommandFrame one = two_robots();
     one.robot_count = 1;
@@ -161,7 +161,7 @@ TEST(SimulatorRadio, OneDatagramPerFrameTheNewestWins) {
 TEST(SimulatorRadio, SimulationProtocolErrorsBecomeNotices) {
     auto socket = std::make_unique<FakeSocket>();
     FakeSocket& s = *socket;
-    radio::SimulatorRadio r(std::move(socket), {radio::SimulatorProtocol::SimulationProtocol, true, 63.4});
+    radio::SimulatorRadio r(std::move(socket), nullptr, {radio::SimulatorProtocol::SimulationProtocol, true, 63.4});
     Wire error;
     error.string(1, "UNKNOWN_ROBOT").string(2, "yellow robot 9");
     s.answers.push_back(Wire().message(1, error).bytes());
@@ -171,4 +171,47 @@ TEST(SimulatorRadio, SimulationProtocolErrorsBecomeNotices) {
     LONGS_EQUAL(1, events.notices.size());
     CHECK(events.notices[0].find("UNKNOWN_ROBOT: yellow robot 9") != std::string::npos);
     LONGS_EQUAL(2, r.stats().replies_accepted);
+}
+
+// grSim's robot status on the status port: each datagram that is a Robots_Status comes
+// out as it came, marked as grSim's, stamped with the poll's time; others are counted and
+// dropped, and the radio goes on.
+TEST(SimulatorRadio, GrsimRobotStatusComesBackAsItCame) {
+    auto socket = std::make_unique<FakeSocket>();
+    auto status_socket = std::make_unique<FakeSocket>();
+    FakeSocket& status = *status_socket;
+    radio::SimulatorRadio r(std::move(socket), std::move(status_socket),
+                            {radio::SimulatorProtocol::Grsim, true, 63.4});
+    const auto good = Wire().message(1, Wire().varint(1, 3).boolean(2, true).boolean(3, false).boolean(4, false)).bytes();
+    status.answers.push_back({0xff, 0x01});  // not a Robots_Status
+    status.answers.push_back(good);
+    status.answers.push_back(Wire().message(1, Wire().varint(1, 3)).bytes());  // its required fields missing
+    radio::RadioEvents events;
+    CHECK_TRUE(r.poll(5'000, 0, events).ok());
+    LONGS_EQUAL(1, events.frames.size());
+    CHECK(events.frames[0].origin == radio::FrameOrigin::GrsimStatus);
+    CHECK(events.frames[0].bytes == good);
+    LONGS_EQUAL(5'000, events.frames[0].at_ns);
+    LONGS_EQUAL(2, r.stats().receive_errors);
+    LONGS_EQUAL(1, r.stats().frames_received);
+    CHECK(r.describe().find("robot status on udp:fake") != std::string::npos);
+}
+
+// A RobotControlResponse with feedback comes out too (its errors still notices); one with
+// none is no report on any robot.
+TEST(SimulatorRadio, SimulationProtocolFeedbackComesBackAsItCame) {
+    auto socket = std::make_unique<FakeSocket>();
+    FakeSocket& s = *socket;
+    radio::SimulatorRadio r(std::move(socket), nullptr, {radio::SimulatorProtocol::SimulationProtocol, false, 63.4});
+    const auto feedback = Wire().message(2, Wire().varint(1, 1).boolean(2, true)).bytes();
+    s.answers.push_back(feedback);
+    s.answers.push_back(Wire().message(1, Wire().string(1, "E").string(2, "m")).bytes());
+    s.answers.push_back({0x12, 0x09});  // cut short
+    radio::RadioEvents events;
+    for (int i = 0; i < 3; ++i) CHECK_TRUE(r.poll(7, 0, events).ok());
+    LONGS_EQUAL(1, events.frames.size());
+    CHECK(events.frames[0].origin == radio::FrameOrigin::RobotFeedback);
+    CHECK(events.frames[0].bytes == feedback);
+    LONGS_EQUAL(1, events.notices.size());
+    LONGS_EQUAL(1, r.stats().receive_errors);
 }

@@ -160,10 +160,10 @@ TEST(LoopRadio, BatchesOutTelemetryIntoTheSnapshots) {
     CHECK_EQUAL(1u, last->telemetry.size());
     const auto& t = last->telemetry[0];
     CHECK_EQUAL(kRobot, t.id);
-    CHECK(t.capacitor_V > 50.0);  // it charged: our batches reached it
-    CHECK(t.battery_V > 12.0 && t.battery_V < 17.0);
-    CHECK(t.link_quality > 0.9);
-    CHECK(t.last_command_sequence >= 60);
+    CHECK(*t.capacitor_V > 50.0);  // it charged: our batches reached it
+    CHECK(*t.battery_V > 12.0 && *t.battery_V < 17.0);
+    CHECK(*t.link_quality > 0.9);
+    CHECK(*t.last_command_sequence >= 60);
     CHECK(t.age_s >= 0.0 && t.age_s < 0.3);
 }
 

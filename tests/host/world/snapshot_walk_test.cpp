@@ -159,6 +159,7 @@ world::Snapshot full_snapshot() {
     t.faults = 3;
     t.last_command_sequence = 500;
     t.link_quality = 0.9;
+    t.last_kick = world::KickSeen{codec::KickKind::Straight, 1'700'000'000'050'000'000, 0.073};
     t.receive_ns = 1'700'000'000'100'000'000;
     t.age_s = 0.023;
     s.telemetry = {t};

@@ -188,16 +188,18 @@ TEST(BuildSnapshot, TelemetryOfOurRobotsWithItsAge) {
     LONGS_EQUAL(1, s.telemetry[0].id);  // sorted by id
     const world::RobotTelemetry& r = s.telemetry[1];
     LONGS_EQUAL(4, r.id);
-    LONGS_EQUAL(77, r.sequence);
-    DOUBLES_EQUAL(15.5, r.battery_V, 1e-6);
-    DOUBLES_EQUAL(180.0, r.capacitor_V, 1e-6);
-    LONGS_EQUAL(0b101, r.ir_pairs_blocked);
-    CHECK(r.ball_sensed);
-    CHECK(r.kicker_state == codec::KickerState::Ready);
-    DOUBLES_EQUAL(-4.0, r.wheel_speed_radps[3], 1e-6);
-    LONGS_EQUAL(codec::fault_bit(codec::RobotFault::BatteryLow), r.faults);
-    LONGS_EQUAL(300, r.last_command_sequence);
-    DOUBLES_EQUAL(0.95, r.link_quality, 1e-6);
+    CHECK(r.source == world::TelemetrySource::Robot);
+    LONGS_EQUAL(77, *r.sequence);
+    DOUBLES_EQUAL(15.5, *r.battery_V, 1e-6);
+    DOUBLES_EQUAL(180.0, *r.capacitor_V, 1e-6);
+    LONGS_EQUAL(0b101, *r.ir_pairs_blocked);
+    CHECK(*r.ball_sensed);
+    CHECK(*r.kicker_state == codec::KickerState::Ready);
+    DOUBLES_EQUAL(-4.0, (*r.wheel_speed_radps)[3], 1e-6);
+    LONGS_EQUAL(codec::fault_bit(codec::RobotFault::BatteryLow), *r.faults);
+    LONGS_EQUAL(300, *r.last_command_sequence);
+    DOUBLES_EQUAL(0.95, *r.link_quality, 1e-6);
+    CHECK_FALSE(r.last_kick.has_value());
     DOUBLES_EQUAL(0.25, r.age_s, 1e-12);
     DOUBLES_EQUAL(0.05, s.telemetry[0].age_s, 1e-12);
 }

@@ -14,11 +14,17 @@
 //           ...  the command frame exactly as handed to the radio (shared/ codec bytes)
 //   1001  telemetry received. Receive time = when it arrived. Payload: the telemetry frame
 //         exactly as the radio delivered it (shared/ codec bytes).
+//   1002  grSim robot status received (rd on grSim). Receive time = when it arrived.
+//         Payload: grSim's Robots_Status exactly as it came.
+//   1003  simulation protocol robot feedback received. Receive time = when it arrived.
+//         Payload: the RobotControlResponse exactly as it came.
 #include "rd/log/log_format.hpp"
 
 namespace rd::log {
 
 inline constexpr MessageType kRdCommandBatch = static_cast<MessageType>(1000);
 inline constexpr MessageType kRdTelemetry = static_cast<MessageType>(1001);
+inline constexpr MessageType kRdGrsimStatus = static_cast<MessageType>(1002);
+inline constexpr MessageType kRdRobotFeedback = static_cast<MessageType>(1003);
 
 }  // namespace rd::log

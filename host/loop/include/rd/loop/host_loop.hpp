@@ -72,6 +72,7 @@ struct LoopStats {
     std::uint64_t commands_dropped = 0;    // decision entries not sent: bad or repeated id, > 8, not finite
     std::uint64_t saturated_fields = 0;    // values clamped to the wire's range
     std::uint64_t telemetry_refused = 0;   // does not decode, or another team's
+    std::uint64_t simulator_reports_refused = 0;  // a simulator's robot status or feedback that does not decode
     std::uint64_t records_refused = 0;     // recorded batches that do not decode
     std::uint64_t batches_matched = 0;     // controller batch == recorded batch, byte for byte
     std::uint64_t batches_differed = 0;    // both there, different bytes or snapshot
@@ -105,6 +106,7 @@ class HostLoop {
                                                std::span<const std::uint8_t> bytes);
     [[nodiscard]] Result<Ok, LoopError> on_vision(const Packet& packet);
     void on_telemetry(const Packet& packet);
+    void on_simulator_feedback(const Packet& packet);
     void on_recorded(const Packet& packet);
     [[nodiscard]] bool tick_due(std::int64_t receive_ns);
     [[nodiscard]] Result<Ok, LoopError> tick(const world::Snapshot& snapshot);

@@ -17,8 +17,10 @@ enum class PacketKind : std::uint8_t {
     Referee,        // game controller Referee message
     Telemetry,      // one robot's telemetry frame (shared/ codec bytes)
     RecordedBatch,  // a command batch we sent, from a recorded log (rd_record_types.hpp)
+    GrsimStatus,    // grSim's Robots_Status about our robots (rd on grSim: the grsim: radio)
+    RobotFeedback,  // the simulation protocol's RobotControlResponse (the simctl: radio)
 };
-inline constexpr std::size_t kPacketKinds = 5;
+inline constexpr std::size_t kPacketKinds = 7;
 [[nodiscard]] std::string_view name(PacketKind kind);
 
 struct Packet {

@@ -12,6 +12,7 @@
 
 #include "rd/codec/command_frame.hpp"
 #include "rd/codec/telemetry_frame.hpp"
+#include "rd/perception/simulator_feedback.hpp"
 #include "rd/referee/game_state.hpp"
 #include "rd/referee/referee_message.hpp"
 #include "rd/tracker/command_history.hpp"
@@ -36,6 +37,8 @@ struct PipelineStats {
     std::uint64_t commands_refused = 0;        // robot commands the latency compensation could not use
     std::uint64_t telemetry_accepted = 0;
     std::uint64_t telemetry_refused = 0;
+    std::uint64_t simulator_reports_accepted = 0;  // robots another simulator reported on
+    std::uint64_t simulator_reports_refused = 0;
     std::uint64_t snapshots = 0;
 };
 
@@ -52,6 +55,9 @@ class Pipeline {
     void on_commands(std::int64_t sent_ns, const codec::CommandFrame& sent);
     // A telemetry frame from one of our robots; the newest per robot goes into every snapshot.
     void on_telemetry(std::int64_t receive_ns, const codec::Telemetry& telemetry);
+    // What the simulator our robots play on said of them (simulator_feedback.hpp); each
+    // robot's newest ball contact and kick go into every snapshot, as its telemetry.
+    void on_simulator_reports(std::int64_t receive_ns, std::span<const SimulatorReport> reports);
 
     // Our team colour from the next snapshot on (the view's setting). Call between packets.
     void set_our_color(vision::TeamColor color);
@@ -75,6 +81,7 @@ class Pipeline {
     std::optional<referee::RefereeMessage> referee_;
     std::optional<double> vision_minus_host_s_;  // clock offset, from the latest frame
     std::array<std::optional<world::TelemetryReport>, tracker::kRobotIds> telemetry_;
+    std::array<std::optional<world::SimulatorReportState>, tracker::kRobotIds> simulator_;
     std::uint64_t sequence_ = 0;
     PipelineStats stats_;
 };

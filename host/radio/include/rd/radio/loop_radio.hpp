@@ -3,7 +3,8 @@
 // RadioThread (a CommandSink: one broadcast command frame per batch, the newest waiting
 // one wins), and the telemetry frames the robots send come back as the loop's Telemetry
 // packets (a PacketSource), stamped with the loop's clock, so the pipeline publishes them
-// in the world snapshots. A batch is refused while the transport is down (a USB modem
+// in the world snapshots; so do another simulator's reports on our robots (GrsimStatus,
+// RobotFeedback packets). A batch is refused while the transport is down (a USB modem
 // unplugged), so the loop does not feed latency compensation a command nobody got.
 #include <atomic>
 #include <cstdint>
@@ -22,7 +23,8 @@ struct LoopRadioStats {
     std::uint64_t batches_sent = 0;       // handed to the radio thread
     std::uint64_t batches_refused = 0;    // the transport was down
     std::uint64_t telemetry = 0;          // telemetry frames passed to the loop
-    std::uint64_t telemetry_dropped = 0;  // the loop's queue was full
+    std::uint64_t telemetry_dropped = 0;  // the loop's queue was full (telemetry or simulator reports)
+    std::uint64_t simulator_reports = 0;  // grSim robot status / robot feedback messages passed to the loop
     std::uint64_t other_frames = 0;       // frames that are not telemetry (late bench or flash answers), or damaged
     RadioStats radio;
 };
@@ -46,6 +48,7 @@ class LoopRadio final : public loop::CommandSink {
     std::atomic<std::uint64_t> batches_sent_{0};
     std::atomic<std::uint64_t> batches_refused_{0};
     std::atomic<std::uint64_t> telemetry_count_{0};
+    std::atomic<std::uint64_t> simulator_reports_{0};
     std::atomic<std::uint64_t> other_frames_{0};
     RadioThread thread_;  // last: its thread stops before the rest goes
 };

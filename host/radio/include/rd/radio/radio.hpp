@@ -32,10 +32,15 @@ enum class SendOutcome : std::uint8_t {
 
 using SendId = std::uint32_t;
 
+// What a received frame holds: a robot's frame (shared/ codec bytes), or a message another
+// simulator sent about our robots (the grsim: and simctl: transports), as it came.
+enum class FrameOrigin : std::uint8_t { Robot, GrsimStatus, RobotFeedback };
+
 struct ReceivedFrame {
     std::int64_t at_ns = 0;
-    std::uint16_t source = 0;  // the sender's modem address (RBN)
+    std::uint16_t source = 0;  // the sender's modem address (RBN); 0 for a simulator's
     std::vector<std::uint8_t> bytes;
+    FrameOrigin origin = FrameOrigin::Robot;
 };
 
 struct SendDone {

@@ -44,5 +44,8 @@ class SerialPort {
 // rd robot --udp's port: each datagram we send is bytes to the modem, each one back
 // bytes from it.
 [[nodiscard]] Result<std::unique_ptr<SerialPort>, PortError> open_udp(const std::string& host, std::uint16_t port);
+// Datagrams from anyone to UDP `port` on every interface (grSim's robot status); it
+// cannot write. Busy when another program has the port.
+[[nodiscard]] Result<std::unique_ptr<SerialPort>, PortError> open_udp_listener(std::uint16_t port);
 
 }  // namespace rd::radio

@@ -8,9 +8,11 @@
 //   udp:HOST:PORT                     rd robot --udp's port
 //   sim:ID[,ID...][?team=N&speed=X&seed=N]
 //                                     simulated robots in this process (rd robot's desk)
-//   grsim:[HOST[:PORT]][?team=yellow|blue&chip-angle=DEG]
+//   grsim:[HOST[:PORT]][?team=yellow|blue&chip-angle=DEG&status-port=N]
 //                                     another simulator's robots by grSim's command
-//                                     protocol (default 127.0.0.1:20011)
+//                                     protocol (default 127.0.0.1:20011); its robot
+//                                     status is read on UDP status-port (default 30011
+//                                     blue, 30012 yellow, as grSim sends it; 0: not read)
 //   simctl:[HOST[:PORT]][?team=yellow|blue&chip-angle=DEG]
 //                                     ... by the SSL simulation protocol's robot control
 //                                     (default 127.0.0.1, port 10301 blue / 10302 yellow)
@@ -61,6 +63,7 @@ struct RadioUri {
     // grsim, simctl (host and port above)
     std::optional<bool> yellow;
     double chip_angle_deg = kDefaultChipAngle_deg;
+    std::optional<std::uint16_t> status_port;  // grsim; nullopt: grSim's for the team
     // every kind
     std::uint32_t baud = 115200;
     bool cable = false;

@@ -18,6 +18,15 @@ struct TelemetryReport {
     codec::Telemetry frame;
 };
 
+// What the simulator our robots play on last said of one of them (host clock): the newest
+// ball contact it reported and the newest kick it saw, each kept until it says otherwise.
+struct SimulatorReportState {
+    std::int64_t receive_ns = 0;  // the newest report
+    std::optional<bool> ball_contact;
+    std::optional<codec::KickKind> last_kick;
+    std::int64_t last_kick_ns = 0;
+};
+
 struct SnapshotInputs {
     std::uint64_t sequence = 0;
     std::int64_t receive_ns = 0;
@@ -32,6 +41,7 @@ struct SnapshotInputs {
     std::optional<vision::BallModels> ball_models;
     vision::VisionSource vision_source = vision::VisionSource::Unknown;
     std::span<const std::optional<TelemetryReport>> telemetry;  // indexed by robot id; empty: none
+    std::span<const std::optional<SimulatorReportState>> simulator;  // likewise; a robot's own report first
     // The field markings rotated into the team frame, for a flipped snapshot (computed once
     // per geometry by the caller); null: computed here.
     std::shared_ptr<const vision::FieldMarkings> flipped_markings;

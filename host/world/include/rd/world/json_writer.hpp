@@ -26,6 +26,10 @@ inline std::string_view label(referee::Phase p) { return referee::name(p); }
 inline std::string_view label(referee::Stage s) { return referee::name(s); }
 inline std::string_view label(referee::Command c) { return referee::name(c); }
 inline std::string_view label(codec::KickerState k) { return codec::to_string(k); }
+inline std::string_view label(TelemetrySource s) { return s == TelemetrySource::Robot ? "robot" : "simulator"; }
+inline std::string_view label(codec::KickKind k) {
+    return k == codec::KickKind::Straight ? "straight" : k == codec::KickKind::Chip ? "chip" : "none";
+}
 inline std::string_view label(referee::GameEventType t) { return referee::name(t); }
 inline std::string_view label(referee::MatchType m) { return referee::name(m); }
 inline std::string_view label(referee::HullColor h) { return referee::name(h); }

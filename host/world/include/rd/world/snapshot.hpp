@@ -40,22 +40,39 @@ struct Robot {
     double last_seen_s = 0.0;
 };
 
-// What one of our robots last reported over the radio (its telemetry frame), converted
-// to SI units, and how old that report is at this snapshot.
-struct RobotTelemetry {
-    std::uint8_t id = 0;
-    std::uint16_t sequence = 0;  // the robot's telemetry counter
-    double battery_V = 0.0;
-    double capacitor_V = 0.0;
-    std::uint8_t ir_pairs_blocked = 0;  // bit i: IR pair i blocked
-    bool ball_sensed = false;           // debounced, by the robot
-    codec::KickerState kicker_state = codec::KickerState::Idle;
-    std::array<double, codec::kWheelCount> wheel_speed_radps{};
-    std::uint16_t faults = 0;  // codec::RobotFault bits
-    std::uint16_t last_command_sequence = 0;
-    double link_quality = 0.0;    // 0..1: valid frames / frames the robot saw
+// Who reported on one of our robots: the robot itself (its telemetry frame over our
+// radio), or the simulator it plays on (grSim's robot status, the simulation protocol's
+// robot feedback: rd on another simulator through grsim: or simctl:).
+enum class TelemetrySource : std::uint8_t { Robot, Simulator };
+
+// A kick the simulator saw one of our robots make.
+struct KickSeen {
+    codec::KickKind kind = codec::KickKind::Straight;
     std::int64_t receive_ns = 0;  // host clock when the report arrived
     double age_s = 0.0;           // snapshot receive_ns - receive_ns
+};
+
+// What one of our robots last reported, converted to SI units, and how old that report
+// is at this snapshot. A robot reports every field; a simulator only whether the ball
+// touches the robot (and grSim a kick): the rest is absent, not made up. grSim reports a
+// robot only when that changes, so an old simulator report still holds (age_s says when it
+// came, not that the robot went quiet), and a robot it never reported has no entry.
+struct RobotTelemetry {
+    std::uint8_t id = 0;
+    TelemetrySource source = TelemetrySource::Robot;
+    std::optional<std::uint16_t> sequence;  // the robot's telemetry counter
+    std::optional<double> battery_V;
+    std::optional<double> capacitor_V;
+    std::optional<std::uint8_t> ir_pairs_blocked;  // bit i: IR pair i blocked
+    std::optional<bool> ball_sensed;               // the robot's debounced sensor; a simulator's ball contact
+    std::optional<codec::KickerState> kicker_state;
+    std::optional<std::array<double, codec::kWheelCount>> wheel_speed_radps;
+    std::optional<std::uint16_t> faults;  // codec::RobotFault bits
+    std::optional<std::uint16_t> last_command_sequence;
+    std::optional<double> link_quality;  // 0..1: valid frames / frames the robot saw
+    std::optional<KickSeen> last_kick;   // a simulator's; robots do not report their kicks
+    std::int64_t receive_ns = 0;         // host clock when the report arrived
+    double age_s = 0.0;                  // snapshot receive_ns - receive_ns
 };
 
 // What the camera of this frame saw, before tracking, in the team frame: the view draws

@@ -357,13 +357,26 @@ struct Fields<Robot> {
 };
 
 template <>
+struct Fields<KickSeen> {
+    static constexpr bool kStruct = true;
+    template <typename V, typename S>
+    static void walk(V& v, S& s) {
+        auto& [kind, receive_ns, age_s] = s;
+        visit(v, "kind", kind);
+        visit(v, "receive_ns", receive_ns);
+        visit(v, "age_s", age_s);
+    }
+};
+
+template <>
 struct Fields<RobotTelemetry> {
     static constexpr bool kStruct = true;
     template <typename V, typename S>
     static void walk(V& v, S& s) {
-        auto& [id, sequence, battery_V, capacitor_V, ir_pairs_blocked, ball_sensed, kicker_state, wheel_speed_radps,
-               faults, last_command_sequence, link_quality, receive_ns, age_s] = s;
+        auto& [id, source, sequence, battery_V, capacitor_V, ir_pairs_blocked, ball_sensed, kicker_state,
+               wheel_speed_radps, faults, last_command_sequence, link_quality, last_kick, receive_ns, age_s] = s;
         visit(v, "id", id);
+        visit(v, "source", source);
         visit(v, "sequence", sequence);
         visit(v, "battery_V", battery_V);
         visit(v, "capacitor_V", capacitor_V);
@@ -374,6 +387,7 @@ struct Fields<RobotTelemetry> {
         visit(v, "faults", faults);
         visit(v, "last_command_sequence", last_command_sequence);
         visit(v, "link_quality", link_quality);
+        visit(v, "last_kick", last_kick);
         visit(v, "receive_ns", receive_ns);
         visit(v, "age_s", age_s);
     }
