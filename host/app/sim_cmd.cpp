@@ -124,6 +124,9 @@ CLI::App* add_sim_command(CLI::App& app, SimOptions& o) {
     c->add_option("--control-port", o.control_port, "Simulation protocol's SimulatorCommand (UDP; 0: any free)");
     c->add_option("--blue-control-port", o.blue_control_port, "Simulation protocol's RobotControl for blue (UDP)");
     c->add_option("--yellow-control-port", o.yellow_control_port, "... for yellow (UDP)");
+    c->add_option("--blue-status-port", o.blue_status_port,
+                  "Where grSim's robot status of blue goes, on the grSim sender's address (UDP)");
+    c->add_option("--yellow-status-port", o.yellow_status_port, "... of yellow (UDP)");
     return c;
 }
 
@@ -169,8 +172,9 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         mc.game.names[static_cast<std::size_t>(theirs)] = "external";
     }
     if (external || o.control_ports)
-        mc.control_ports = sim::ControlPortsConfig{"0.0.0.0", o.grsim_port, o.control_port, o.blue_control_port,
-                                                   o.yellow_control_port};
+        mc.control_ports = sim::ControlPortsConfig{"0.0.0.0",           o.grsim_port,         o.control_port,
+                                                   o.blue_control_port, o.yellow_control_port, o.blue_status_port,
+                                                   o.yellow_status_port};
     mc.progress_every_s = o.progress_every_s;
     for (const auto& text : o.cut_links) {
         const auto c = parse_cut(text, ours);

@@ -43,6 +43,8 @@ struct SimOptions {
     std::uint16_t control_port = 10300;
     std::uint16_t blue_control_port = 10301;
     std::uint16_t yellow_control_port = 10302;
+    std::uint16_t blue_status_port = 30011;  // grSim's robot status, to the grSim sender's address
+    std::uint16_t yellow_status_port = 30012;
     ViewFlags view;  // without --headless the view is on; --view-address HOST:PORT
 };
 

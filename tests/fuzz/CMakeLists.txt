@@ -86,11 +86,15 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_view_request.corpus/seed_sim.json
 # protocol), from valid messages built by field number.
 rd_add_fuzzer(fuzz_grsim_packet grsim_packet_fuzz.cpp LIBS rd_sim_remote MAX_LEN 1024 RUNS 200000)
 rd_add_fuzzer(fuzz_sim_protocol sim_protocol_fuzz.cpp LIBS rd_sim_remote rd_proto MAX_LEN 1024 RUNS 200000)
+# What grSim and the simulation protocol send back about our robots (the grsim: and
+# simctl: radios), through the decoders into the pipeline.
+rd_add_fuzzer(fuzz_simulator_feedback simulator_feedback_fuzz.cpp LIBS rd_perception MAX_LEN 1024 RUNS 200000)
 add_executable(fuzz_make_sim_seeds make_sim_seeds.cpp)
 target_include_directories(fuzz_make_sim_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/host/support)
 rd_target_defaults(fuzz_make_sim_seeds)
 rd_add_test(fuzz-sim-seeds COMMAND fuzz_make_sim_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_grsim_packet.corpus
-                                                       ${CMAKE_CURRENT_BINARY_DIR}/fuzz_sim_protocol.corpus)
+                                                       ${CMAKE_CURRENT_BINARY_DIR}/fuzz_sim_protocol.corpus
+                                                       ${CMAKE_CURRENT_BINARY_DIR}/fuzz_simulator_feedback.corpus)
 set_tests_properties(${RD_TEST_PREFIX}fuzz-sim-seeds PROPERTIES FIXTURES_SETUP sim_seeds)
 set_tests_properties(${RD_TEST_PREFIX}fuzz_grsim_packet ${RD_TEST_PREFIX}fuzz_sim_protocol
-                     PROPERTIES FIXTURES_REQUIRED sim_seeds)
+                     ${RD_TEST_PREFIX}fuzz_simulator_feedback PROPERTIES FIXTURES_REQUIRED sim_seeds)

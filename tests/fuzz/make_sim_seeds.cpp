@@ -1,6 +1,8 @@
 // Valid messages for the simulator's control-port fuzzers to start from, built by field
 // number (tests/host/support/wire.hpp): grSim commands and replacement, and (behind the
-// fuzzer's selector byte) RobotControl and SimulatorCommand.
+// fuzzer's selector byte) RobotControl and SimulatorCommand; and what the simulators send
+// back about a team's robots (grSim's Robots_Status, RobotControlResponse, behind the
+// feedback fuzzer's selector byte).
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -22,12 +24,13 @@ bool write(const std::string& path, const std::vector<std::uint8_t>& bytes, int 
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: %s GRSIM_CORPUS SIM_PROTOCOL_CORPUS\n", argv[0]);
+    if (argc != 4) {
+        std::fprintf(stderr, "usage: %s GRSIM_CORPUS SIM_PROTOCOL_CORPUS SIMULATOR_FEEDBACK_CORPUS\n", argv[0]);
         return 2;
     }
     const std::string grsim = argv[1];
     const std::string sim = argv[2];
+    const std::string feedback = argv[3];
     Wire robot;
     robot.varint(1, 3).f32(2, 2.0f).f32(3, 1.0f).f32(4, 1.0f).f32(5, -0.5f).f32(6, 2.0f).boolean(7, true).boolean(8,
                                                                                                                   true);
@@ -67,5 +70,17 @@ int main(int argc, char** argv) {
     Wire config;
     config.varint(4, 10020).message(3, Wire());
     ok = write(sim + "/seed_simulator_command.bin", Wire().message(1, control).message(2, config).bytes(), 2) && ok;
+
+    const auto status = [](std::uint64_t id, bool infrared, bool flat, bool chip) {
+        return Wire().varint(1, id).boolean(2, infrared).boolean(3, flat).boolean(4, chip);
+    };
+    ok = write(feedback + "/seed_robots_status.bin",
+               Wire().message(1, status(2, true, false, false)).message(1, status(5, false, false, true)).bytes(), 0) &&
+         ok;
+    Wire response;
+    response.message(1, Wire().string(1, "UNKNOWN_ROBOT").string(2, "robot 9"))
+        .message(2, Wire().varint(1, 1).boolean(2, true))
+        .message(2, Wire().varint(1, 4));
+    ok = write(feedback + "/seed_robot_control_response.bin", response.bytes(), 1) && ok;
     return ok ? 0 : 1;
 }

@@ -18,10 +18,13 @@
 #include <thread>
 
 #include "rd/codec/command_frame.hpp"
+#include "rd/perception/pipeline.hpp"
+#include "rd/perception/simulator_feedback.hpp"
 #include "rd/radio/open.hpp"
 #include "rd/sim/control_ports.hpp"
 #include "rd/sim/match.hpp"
 #include "rd/sim/scripted_opponent.hpp"
+#include "ssl_samples.hpp"
 #include "wire.hpp"
 #include "wire_reader.hpp"
 
@@ -369,6 +372,78 @@ TEST(ControlPorts, OurGrsimAndSimctlTransportsDriveTheSimulator) {
     for (int i = 0; i < 5; ++i) (void)simctl.value()->poll(f.world.now_ns(), 5, events);
     CHECK(simctl.value()->stats().replies_accepted > 0);
     CHECK(events.notices.empty());
+}
+
+// rd on this simulator as on grSim, end to end over UDP: our grsim: transport drives
+// yellow robot 2 onto the ball with a straight kick armed, and listens where grSim sends
+// the robot status. What it hears (the ball on the robot, the kick, the ball gone) goes
+// through the decoder and the pipeline into a snapshot's telemetry of robot 2, as the
+// simulator's; robots that did nothing are not reported, so not in it.
+TEST(ControlPorts, OurGrsimTransportHearsTheRobotStatusIntoTheSnapshot) {
+    const std::uint16_t status_port = [] {  // a free one, for the transport to listen on
+        const Client probe;
+        return probe.port();
+    }();
+    Field f({true, false}, {"127.0.0.1", 0, 0, 0, 0, 0, status_port});
+    auto grsim = radio::open_radio("grsim:127.0.0.1:" + std::to_string(port(f, sim::ControlPort::Grsim)) +
+                                   "?team=yellow&status-port=" + std::to_string(status_port));
+    CHECK_TRUE(grsim.ok());
+    const auto robot = f.world.robot_state(TeamColor::Yellow, 2).pos_m;
+    f.world.physics().place_ball({robot.x() + 0.35, robot.y(), 0.0}, {0.0, 0.0, 0.0});
+    codec::CommandFrame frame;
+    frame.robot_count = 1;
+    frame.robots[0].robot_id = 2;
+    frame.robots[0].vx_mps = 0.5f;
+    frame.robots[0].kick = {codec::KickKind::Straight, 3.0f, codec::KickTrigger::WhenBallSensed, 0.25f};
+    std::array<std::uint8_t, codec::kMaxCommandFrameBytes> bytes{};
+    perception::PipelineConfig pc;
+    pc.our_color = vision::TeamColor::Yellow;
+    perception::Pipeline pipeline(pc);
+    radio::RadioEvents events;
+    bool heard_contact = false;
+    bool heard_kick = false;
+    const auto hear = [&] {
+        for (const radio::ReceivedFrame& fr : events.frames) {
+            CHECK(fr.origin == radio::FrameOrigin::GrsimStatus);
+            const auto reports = perception::decode_grsim_status(fr.bytes);
+            CHECK_TRUE(reports.ok());
+            for (const auto& r : reports.value()) {
+                LONGS_EQUAL(2, r.robot_id);
+                heard_contact = heard_contact || *r.ball_contact;
+                heard_kick = heard_kick || r.kick == codec::KickKind::Straight;
+            }
+            pipeline.on_simulator_reports(fr.at_ns, reports.value());
+        }
+        events.frames.clear();
+    };
+    for (int i = 0; i < 120 && f.world.physics().ball().vel_mps.norm() < 1.0; ++i) {
+        frame.sequence = static_cast<std::uint16_t>(i);
+        const auto e = codec::encode_command(frame, bytes);
+        (void)grsim.value()->send_command(std::span(bytes).first(e.size));
+        CHECK_TRUE(grsim.value()->poll(f.world.now_ns(), 0, events).ok());
+        f.settle();
+        f.run_ms(16);
+        CHECK_TRUE(grsim.value()->poll(f.world.now_ns(), 2, events).ok());
+        hear();
+    }
+    CHECK(f.world.physics().ball().vel_mps.norm() > 1.0);  // it was kicked
+    f.run_ms(200);
+    for (int i = 0; i < 5; ++i) CHECK_TRUE(grsim.value()->poll(f.world.now_ns(), 5, events).ok());
+    hear();
+    CHECK_TRUE(heard_contact);
+    CHECK_TRUE(heard_kick);
+    LONGS_EQUAL(0, grsim.value()->stats().receive_errors);
+    const auto snapshot = pipeline.on_vision(
+        f.world.now_ns(), Wire().message(1, testkit::ssl::detection_frame(0, 1.0, 0.f, 0.f)).bytes());
+    CHECK_TRUE(snapshot != nullptr);
+    LONGS_EQUAL(1, snapshot->telemetry.size());
+    const world::RobotTelemetry& t = snapshot->telemetry[0];
+    LONGS_EQUAL(2, t.id);
+    CHECK(t.source == world::TelemetrySource::Simulator);
+    CHECK_FALSE(*t.ball_sensed);  // kicked away
+    CHECK_TRUE(t.last_kick.has_value());
+    CHECK(t.last_kick->kind == codec::KickKind::Straight);
+    CHECK_FALSE(t.capacitor_V.has_value());
 }
 
 // A whole match with blue left to another program: no host of ours for blue, its robots
