@@ -16,3 +16,8 @@ rd_add_test(rd-sim-e2e
     COMMAND ${CMAKE_COMMAND} -DRD=$<TARGET_FILE:rd> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
             -DPLAYBOOK=${PROJECT_SOURCE_DIR}/host/playbook -P ${CMAKE_CURRENT_SOURCE_DIR}/sim_e2e.cmake)
 set_tests_properties(${RD_TEST_PREFIX}rd-sim-e2e PROPERTIES TIMEOUT 300)
+# rd playing on another simulator by grSim's protocol, against rd sim's grSim port: the
+# robot status comes back into rd perceive's snapshots and recording (about 13 s of real
+# time: alone, so a loaded machine does not starve it).
+rd_add_test(rd-grsim-e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/grsim_e2e.sh $<TARGET_FILE:rd> ${PROJECT_SOURCE_DIR}/host/playbook)
+set_tests_properties(${RD_TEST_PREFIX}rd-grsim-e2e PROPERTIES TIMEOUT 120 PROCESSORS 2)
