@@ -389,6 +389,9 @@ int run_perceive(const PerceiveOptions& options, config::HostConfig host) {
     if (link) {
         print_notices(*link);
         print_radio(*link);
+        if (link->stats().simulator_reports > 0)
+            fmt::print("ours: simulator reports on {} robots, {} messages refused\n",
+                       pipeline.stats().simulator_reports_accepted, host_loop.stats().simulator_reports_refused);
     }
     fmt::print("snapshots {}, digest {:016x}\n", host_loop.stats().snapshots, host_loop.stats().snapshot_digest);
     if (controller) print_commands(host_loop.stats(), options.soccer.controller);

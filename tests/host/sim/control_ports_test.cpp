@@ -368,10 +368,22 @@ TEST(ControlPorts, OurGrsimAndSimctlTransportsDriveTheSimulator) {
     CHECK(f.world.robot_state(TeamColor::Yellow, 3).pos_m.x() - y0.x() > 0.25);
     CHECK(f.world.robot_state(TeamColor::Blue, 3).pos_m.x() - b0.x() > 0.25);
     LONGS_EQUAL(30, grsim.value()->stats().delivered);
-    // simctl: read the answers (RobotControlResponse, no errors).
+    // simctl: read the answers (RobotControlResponse, no errors), each with the feedback
+    // on the robot commanded: blue 3, the ball far from it.
     for (int i = 0; i < 5; ++i) (void)simctl.value()->poll(f.world.now_ns(), 5, events);
     CHECK(simctl.value()->stats().replies_accepted > 0);
     CHECK(events.notices.empty());
+    std::size_t feedback = 0;
+    for (const radio::ReceivedFrame& fr : events.frames) {
+        CHECK(fr.origin == radio::FrameOrigin::RobotFeedback);
+        const auto reports = perception::decode_robot_feedback(fr.bytes);
+        CHECK_TRUE(reports.ok());
+        LONGS_EQUAL(1, reports.value().size());
+        LONGS_EQUAL(3, reports.value()[0].robot_id);
+        CHECK_FALSE(*reports.value()[0].ball_contact);
+        ++feedback;
+    }
+    LONGS_EQUAL(simctl.value()->stats().replies_accepted, feedback);
 }
 
 // rd on this simulator as on grSim, end to end over UDP: our grsim: transport drives
