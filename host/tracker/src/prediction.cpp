@@ -52,7 +52,9 @@ Estimates predict_ahead(const Estimates& now, double t_target_s, vision::TeamCol
         const HopDamping d{config.ball.hop_damping_xy_first, config.ball.hop_damping_xy_other,
                            config.ball.hop_damping_z};
         // Bounded: the horizon is at most max_horizon_s, and each hop lasts a while or ends the loop.
-        for (int i = 0; i < 8 && out.t_s > h.landing_s() && h.vel_mps.z() >= config.ball.flight_end_vz_mps; ++i)
+        // A hop bounces when it comes down fast enough (it may start on its way down: now).
+        for (int i = 0; i < 8 && out.t_s > h.landing_s() && -h.vel_at(h.landing_s()).z() >= config.ball.flight_end_vz_mps;
+             ++i)
             h = h.bounced(d, false);
         const Eigen::Vector3d p = h.pos_at(out.t_s);
         const Eigen::Vector3d v = h.vel_at(out.t_s);

@@ -114,3 +114,25 @@ TEST(Prediction, HorizonIsCappedAndNeverNegative) {
     const auto far = tracker::predict_ahead(still_world(), 100.0, TeamColor::Yellow, h, config);
     DOUBLES_EQUAL(10.0 + config.latency.max_horizon_s, far.t_s, 1e-12);
 }
+
+// A chip about to land, predicted past its touchdown onto the next hop: the landing it
+// carries is that hop's (ahead of the prediction), not the touchdown already behind it.
+TEST(Prediction, AChipPredictedPastItsTouchdownLandsAtTheNextHopsEnd) {
+    tracker::TrackerConfig config;
+    tracker::CommandHistory h;
+    auto e = still_world();
+    e.ball->in_flight = true;
+    e.ball->height_m = 0.05;
+    e.ball->vz_mps = -1.0;
+    e.ball->landing_s = 10.0415;  // as the tracker has it now: ~42 ms away
+    e.ball->landing_m = Eigen::Vector2d(0.083, 0.0);
+    const auto out = tracker::predict_ahead(e, 10.1, TeamColor::Yellow, h, config);
+    CHECK(out.ball->height_m > 0.0);  // up again
+    CHECK(out.ball->landing_s > out.t_s);
+    CHECK(out.ball->landing_m->x() > out.ball->pos_m.x());  // still ahead of it
+    // Down at 41.5 ms, bounced at 0.6 of its vertical speed: 2 vz / g later, at 0.95 of its speed.
+    const double t1 = (-1.0 + std::sqrt(1.0 + 2.0 * 9.81 * 0.05)) / 9.81;
+    const double vz = 0.6 * (1.0 + 9.81 * t1);
+    DOUBLES_EQUAL(10.0 + t1 + 2.0 * vz / 9.81, out.ball->landing_s, 2e-3);
+    DOUBLES_EQUAL(2.0 * t1 + 2.0 * 0.95 * 2.0 * vz / 9.81, out.ball->landing_m->x(), 5e-3);
+}
