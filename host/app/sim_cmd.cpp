@@ -171,10 +171,12 @@ int run_sim(const SimOptions& o, config::HostConfig host) {
         if (mc.publish_referee.empty()) mc.publish_referee.push_back("224.5.23.1:11003");
         mc.game.names[static_cast<std::size_t>(theirs)] = "external";
     }
-    if (external || o.control_ports)
-        mc.control_ports = sim::ControlPortsConfig{"0.0.0.0",           o.grsim_port,         o.control_port,
-                                                   o.blue_control_port, o.yellow_control_port, o.blue_status_port,
-                                                   o.yellow_status_port};
+    if (external || o.control_ports) {
+        mc.control_ports = sim::ControlPortsConfig{"0.0.0.0", o.grsim_port, o.control_port, o.blue_control_port,
+                                                   o.yellow_control_port};
+        mc.control_ports->grsim_status_blue = o.blue_status_port;
+        mc.control_ports->grsim_status_yellow = o.yellow_status_port;
+    }
     mc.progress_every_s = o.progress_every_s;
     for (const auto& text : o.cut_links) {
         const auto c = parse_cut(text, ours);

@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "rd/codec/telemetry_frame.hpp"
-#include "rd/perception/simulator_feedback.hpp"
 #include "rd/log/rd_record_types.hpp"
+#include "rd/perception/simulator_feedback.hpp"
 #include "rd/world/digest.hpp"
 
 namespace rd::loop {

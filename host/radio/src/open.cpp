@@ -43,7 +43,8 @@ Result<std::unique_ptr<Radio>, PortError> open_radio(const RadioUri& uri) {
             c.protocol = uri.kind == UriKind::Grsim ? SimulatorProtocol::Grsim : SimulatorProtocol::SimulationProtocol;
             c.yellow = *uri.yellow;
             c.chip_angle_deg = uri.chip_angle_deg;
-            return std::unique_ptr<Radio>(std::make_unique<SimulatorRadio>(std::move(udp.value()), std::move(status), c));
+            return std::unique_ptr<Radio>(
+                std::make_unique<SimulatorRadio>(std::move(udp.value()), std::move(status), c));
         }
         case UriKind::Sim: {
             robot::DeskOptions d;

@@ -1,8 +1,8 @@
 #include "rd/radio/simulator_radio.hpp"
 
+#include "grsim_robotstatus.pb.h"
 #include "rd/codec/command_frame.hpp"
 #include "rd/radio/simulator_commands.hpp"
-#include "grsim_robotstatus.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
 
 namespace rd::radio {

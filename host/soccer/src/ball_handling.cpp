@@ -112,7 +112,8 @@ Intent play_ball(const SkillContext& c, const world::Robot& me, const Eigen::Vec
     if (s.ball_landing_m && !mine) {
         // Chipped: its floor point passes under the robots, so meet it where it comes down,
         // a robot's depth beyond, so that it lands in front of the dribbler, not on the robot.
-        const Eigen::Vector2d along = s.ball_vel_mps.norm() > 1e-6 ? s.ball_vel_mps.normalized() : Eigen::Vector2d::Zero();
+        const Eigen::Vector2d along =
+            s.ball_vel_mps.norm() > 1e-6 ? s.ball_vel_mps.normalized() : Eigen::Vector2d::Zero();
         in.target_m = *s.ball_landing_m + along * kBeyondLanding_m;
         in.heading_rad = heading_to(in.target_m, aim);
         in.kick = kick;

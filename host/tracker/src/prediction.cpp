@@ -53,8 +53,8 @@ Estimates predict_ahead(const Estimates& now, double t_target_s, vision::TeamCol
                            config.ball.hop_damping_z};
         // Bounded: the horizon is at most max_horizon_s, and each hop lasts a while or ends the loop.
         // A hop bounces when it comes down fast enough (it may start on its way down: now).
-        for (int i = 0; i < 8 && out.t_s > h.landing_s() && -h.vel_at(h.landing_s()).z() >= config.ball.flight_end_vz_mps;
-             ++i)
+        for (int i = 0;
+             i < 8 && out.t_s > h.landing_s() && -h.vel_at(h.landing_s()).z() >= config.ball.flight_end_vz_mps; ++i)
             h = h.bounced(d, false);
         const Eigen::Vector3d p = h.pos_at(out.t_s);
         const Eigen::Vector3d v = h.vel_at(out.t_s);

@@ -68,7 +68,8 @@ RobotTelemetry from_simulator(std::uint8_t id, const SimulatorReportState& repor
     r.source = TelemetrySource::Simulator;
     r.ball_sensed = report.ball_contact;
     if (report.last_kick)
-        r.last_kick = KickSeen{*report.last_kick, report.last_kick_ns, seconds_between(report.last_kick_ns, snapshot_ns)};
+        r.last_kick =
+            KickSeen{*report.last_kick, report.last_kick_ns, seconds_between(report.last_kick_ns, snapshot_ns)};
     r.receive_ns = report.receive_ns;
     r.age_s = seconds_between(r.receive_ns, snapshot_ns);
     return r;

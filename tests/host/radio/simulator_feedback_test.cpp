@@ -2,10 +2,10 @@
 // numbers (grSim's Robots_Status, the simulation protocol's RobotControlResponse): decoded,
 // refused when damaged, and, recorded in a log beside vision, replayed into the world
 // snapshots' telemetry (only what a simulator reports; the rest absent).
+#include "rd/perception/simulator_feedback.hpp"
 #include "rd/log/rd_record_types.hpp"
 #include "rd/loop/log_source.hpp"
 #include "rd/loop/run.hpp"
-#include "rd/perception/simulator_feedback.hpp"
 #include "rd/world/snapshot_json.hpp"
 #include "ssl_samples.hpp"
 #include "wire.hpp"
@@ -105,7 +105,8 @@ TEST(SimulatorFeedback, ARecordingReplaysTheReportsIntoTheSnapshotsTelemetry) {
     const std::int64_t kick_ns = t;
     frame(2);
     log.record(t, status, {0x0a, 0x02, 0xff});  // damaged
-    log.record(t, feedback, Wire().message(2, Wire().varint(1, 4)).message(2, Wire().varint(1, 3).boolean(2, true)).bytes());
+    log.record(t, feedback,
+               Wire().message(2, Wire().varint(1, 4)).message(2, Wire().varint(1, 3).boolean(2, true)).bytes());
     frame(3);
     log.record(t, status, Wire().message(1, robot_status(2, true, false, false)).bytes());  // the kick step is over
     const std::int64_t last_ns = t;
@@ -141,7 +142,7 @@ TEST(SimulatorFeedback, ARecordingReplaysTheReportsIntoTheSnapshotsTelemetry) {
     CHECK_FALSE(two.faults.has_value());
     CHECK_FALSE(two.link_quality.has_value());
     CHECK_FALSE(two.wheel_speed_radps.has_value());
-    CHECK_TRUE(*last->telemetry[1].ball_sensed);           // robot 3
+    CHECK_TRUE(*last->telemetry[1].ball_sensed);              // robot 3
     CHECK_FALSE(last->telemetry[2].ball_sensed.has_value());  // robot 4: not said
     const std::string json = world::to_json(*last);
     STRCMP_CONTAINS(

@@ -180,9 +180,9 @@ TEST(SimulatorRadio, GrsimRobotStatusComesBackAsItCame) {
     auto socket = std::make_unique<FakeSocket>();
     auto status_socket = std::make_unique<FakeSocket>();
     FakeSocket& status = *status_socket;
-    radio::SimulatorRadio r(std::move(socket), std::move(status_socket),
-                            {radio::SimulatorProtocol::Grsim, true, 63.4});
-    const auto good = Wire().message(1, Wire().varint(1, 3).boolean(2, true).boolean(3, false).boolean(4, false)).bytes();
+    radio::SimulatorRadio r(std::move(socket), std::move(status_socket), {radio::SimulatorProtocol::Grsim, true, 63.4});
+    const auto good =
+        Wire().message(1, Wire().varint(1, 3).boolean(2, true).boolean(3, false).boolean(4, false)).bytes();
     status.answers.push_back({0xff, 0x01});  // not a Robots_Status
     status.answers.push_back(good);
     status.answers.push_back(Wire().message(1, Wire().varint(1, 3)).bytes());  // its required fields missing

@@ -72,13 +72,13 @@ struct LoopStats {
     std::uint64_t commands_dropped = 0;    // decision entries not sent: bad or repeated id, > 8, not finite
     std::uint64_t saturated_fields = 0;    // values clamped to the wire's range
     std::uint64_t telemetry_refused = 0;   // does not decode, or another team's
-    std::uint64_t simulator_reports_refused = 0;  // a simulator's robot status or feedback that does not decode
     std::uint64_t records_refused = 0;     // recorded batches that do not decode
     std::uint64_t batches_matched = 0;     // controller batch == recorded batch, byte for byte
     std::uint64_t batches_differed = 0;    // both there, different bytes or snapshot
     std::uint64_t batches_unrecorded = 0;  // controller batch without a recorded one
     std::uint64_t recorded_only = 0;       // recorded batch without a controller batch
     std::optional<BatchDifference> first_difference;
+    std::uint64_t simulator_reports_refused = 0;  // another simulator's robot status or feedback that does not decode
     std::uint64_t snapshot_digest = 0xcbf29ce484222325ull;  // chained over every snapshot
     std::uint64_t command_digest = 0xcbf29ce484222325ull;   // chained over every batch made: sequence + bytes
 };

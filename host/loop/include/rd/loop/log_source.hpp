@@ -30,7 +30,7 @@ struct LogSourceStats {
     std::uint64_t guessed = 0;  // type-1 records read as vision or referee
     std::uint64_t telemetry = 0;
     std::uint64_t batches = 0;
-    std::uint64_t simulator_reports = 0;  // grSim robot status and robot feedback
+    std::uint64_t simulator_reports = 0;         // grSim robot status and robot feedback
     std::uint64_t skipped = 0;                   // other types (tracker packets, blanks, unknown), damaged indexes
     std::optional<std::uint64_t> index_entries;  // the index record, when the log has a sound one
     std::optional<LogStop> stop;

@@ -18,7 +18,7 @@ namespace rd::perception {
 
 struct SimulatorReport {
     std::uint8_t robot_id = 0;
-    std::optional<bool> ball_contact;  // absent: the message did not say
+    std::optional<bool> ball_contact;     // absent: the message did not say
     std::optional<codec::KickKind> kick;  // grSim: a straight or chip kick in this step
 };
 

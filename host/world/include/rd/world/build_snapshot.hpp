@@ -40,7 +40,7 @@ struct SnapshotInputs {
     std::shared_ptr<const std::vector<vision::CameraInfo>> cameras;
     std::optional<vision::BallModels> ball_models;
     vision::VisionSource vision_source = vision::VisionSource::Unknown;
-    std::span<const std::optional<TelemetryReport>> telemetry;  // indexed by robot id; empty: none
+    std::span<const std::optional<TelemetryReport>> telemetry;       // indexed by robot id; empty: none
     std::span<const std::optional<SimulatorReportState>> simulator;  // likewise; a robot's own report first
     // The field markings rotated into the team frame, for a flipped snapshot (computed once
     // per geometry by the caller); null: computed here.
