@@ -6,7 +6,8 @@ Selenium), against `rd replay --view` on synthetic logs from make_match_log.
 
 CASE:
   page      the page loads from rd with no console errors; the screenshot's pixels show
-            the field and a robot where the log put one (saved as WORK/view.png)
+            the field and a robot where the log put one (saved as WORK/view.png); a chip's
+            landing point is drawn as a ring (the page's drawFrame on a frame given one)
   settings  team colour, robot count and play lock changed in the page reach the host and
             change what it does (whose robots it tracks as ours, how many it commands,
             which play it plays)
@@ -207,6 +208,28 @@ def case_page(args, driver):
         # The field's corners from the geometry: the touch line at (6, 4.5) is white.
         r, g, b = on_line(*point(-3.0, 4.5))
         check(min(r, g, b) > 200, f"the touch line at (-3, 4.5) m: {r, g, b}")
+        # A chip in flight: this frame with the ball's height and landing point added, drawn by
+        # the page's own drawFrame and camera on a canvas of the page's size. An orange ring
+        # round the landing point (2, -1) m, the field green inside it; without the landing
+        # point, none there.
+        ring = driver.execute_script("""
+          const cam = window.rdView.camera, src = cam.canvas;
+          const draw = (landing) => {
+            const f = JSON.parse(JSON.stringify(window.rdView.state.frame));
+            f.snapshot.ball = {pos_m: [0, 0], vel_mps: [3, -1.5], last_seen_s: 0, height_m: 0.42,
+                               landing_m: landing, landing_s: landing ? 1 : null};
+            const c = document.createElement("canvas"); c.width = src.width; c.height = src.height;
+            const ctx = c.getContext("2d"); drawFrame(ctx, cam, f); return ctx;
+          };
+          const [x, y] = cam.toScreen(2.0, -1.0), r = Math.max(6, 0.06 * cam.scale);
+          const box = (ctx, px, py) => Array.from(ctx.getImageData(Math.round(px) - 1, Math.round(py) - 1, 3, 3).data);
+          const on = draw([2.0, -1.0]), off = draw(null);
+          return {ring: box(on, x + r, y), inside: box(on, x, y), without: box(off, x + r, y)};
+        """)
+        orange = lambda d: any(d[i] > 200 and 80 < d[i + 1] < 160 and d[i + 2] < 60 for i in range(0, len(d), 4))
+        check(orange(ring["ring"]), f"the landing ring at (2, -1) m: {ring['ring']}")
+        check(not orange(ring["inside"]), f"inside the landing ring: {ring['inside']}")
+        check(not orange(ring["without"]), f"no landing point, no ring: {ring['without']}")
         errors = console_errors(driver)
         check(not errors, f"console errors: {errors}")
         print(f"screenshot {shot}: robot 3 (yellow) at page {point(2.0, 1.0)}, robot 5 (blue) at {point(-3.0, -2.0)}, "
