@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)  # libbullet-dev
 
-add_library(rd_sim_physics STATIC src/field_config.cpp src/physics.cpp src/robot_hull.cpp src/sim_world.cpp)
+add_library(rd_sim_physics STATIC src/field_config.cpp src/physics.cpp src/robot_contact.cpp src/robot_hull.cpp src/sim_world.cpp)
 target_include_directories(rd_sim_physics PUBLIC include)
 # As Bullet's own support search on x86-64: no fused multiply-add (robot_hull.hpp).
 set_source_files_properties(src/robot_hull.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "robot_contact.hpp"
 #include "robot_hull.hpp"
 
 namespace rd::sim {
@@ -44,6 +45,7 @@ class FieldWorld final : public btDiscreteDynamicsWorld {
 
 struct Physics::Bullet {
     btDefaultCollisionConfiguration config;
+    RobotContactAlgorithm::CreateFunc robot_pairs;  // robot against robot: in the plane
     btCollisionDispatcher dispatcher{&config};
     // Few bodies in a known box; no ray casts, so no tree kept for them beside the sweep.
     btAxisSweep3 broadphase{btVector3(-20, -20, -5), btVector3(20, 20, 10), 64, nullptr, true};
@@ -78,6 +80,7 @@ struct Physics::Bullet {
 Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& body, const BallParams& ball)
     : field_(field), body_(body), ball_params_(ball), bullet_(std::make_unique<Bullet>()) {
     auto& b = *bullet_;
+    b.dispatcher.registerCollisionCreateFunc(CUSTOM_POLYHEDRAL_SHAPE_TYPE, CUSTOM_POLYHEDRAL_SHAPE_TYPE, &b.robot_pairs);
     b.world.setGravity(btVector3(0, 0, s(-9.81)));
     b.world.setForceUpdateAllAabbs(false);
     // The floor: the ball's friction with it is modelled by hand (apply_ball_floor).

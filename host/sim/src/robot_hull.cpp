@@ -1,5 +1,6 @@
 #include "robot_hull.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,6 +39,20 @@ RobotHull::RobotHull(const RobotBody& b) {
         x_[static_cast<std::size_t>(i)] = p.x();
         y_[static_cast<std::size_t>(i)] = p.y();
         z_[static_cast<std::size_t>(i)] = p.z();
+    }
+    for (std::size_t k = 0; k < static_cast<std::size_t>(kPointsPerRing); ++k) {
+        outline_.x[k] = x_[k];
+        outline_.y[k] = y_[k];
+        outline_.radius_m = std::max(outline_.radius_m, std::hypot(x_[k], y_[k]));
+    }
+    for (std::size_t k = 0; k < static_cast<std::size_t>(kPointsPerRing); ++k) {
+        const std::size_t next = (k + 1) % static_cast<std::size_t>(kPointsPerRing);
+        const double dx = static_cast<double>(outline_.x[next]) - outline_.x[k];
+        const double dy = static_cast<double>(outline_.y[next]) - outline_.y[k];
+        const double len = std::hypot(dx, dy);
+        outline_.normal_x[k] = static_cast<float>(dy / len);
+        outline_.normal_y[k] = static_cast<float>(-dx / len);
+        outline_.offset[k] = static_cast<float>((dy * outline_.x[k] - dx * outline_.y[k]) / len);
     }
     // Bullet goes its own way (a loop over the points) for the hull type; any other convex
     // type it asks through the virtual function below. Polyhedral still: the same pairs.
