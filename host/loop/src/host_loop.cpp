@@ -79,13 +79,17 @@ Result<Ok, LoopError> HostLoop::on_vision(const Packet& packet) {
         packet.kind == PacketKind::VisionLegacy ? log::MessageType::Vision2010 : log::MessageType::Vision2014;
     if (auto r = record(packet.receive_ns, type, packet.bytes); !r) return r;
     const auto format = packet.kind == PacketKind::VisionLegacy ? vision::Format::Legacy2010 : vision::Format::Current;
-    auto snapshot = parts_.pipeline.on_vision(packet.receive_ns, packet.bytes, format);
-    if (!snapshot) return Ok{};
+    if (!parts_.pipeline.take_vision(packet.receive_ns, packet.bytes, format)) return Ok{};
     ++stats_.snapshots;
+    // The snapshot is built only for someone who reads it: with several cameras' packets
+    // a frame and nobody watching, the tick's alone.
+    const bool due = parts_.controller != nullptr && tick_due(packet.receive_ns);
+    if (!due && !config_.digest_snapshots && parts_.store == nullptr && !hooks_.on_snapshot) return Ok{};
+    const auto snapshot = parts_.pipeline.snapshot();
     if (config_.digest_snapshots) stats_.snapshot_digest = world::digest(*snapshot, stats_.snapshot_digest);
     if (parts_.store != nullptr) parts_.store->publish(snapshot);
     if (hooks_.on_snapshot) hooks_.on_snapshot(*snapshot);
-    if (parts_.controller == nullptr || !tick_due(snapshot->receive_ns)) return Ok{};
+    if (!due) return Ok{};
     return tick(*snapshot);
 }
 

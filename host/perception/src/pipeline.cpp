@@ -21,21 +21,34 @@ Pipeline::Pipeline(const PipelineConfig& config) : config_(config), tracker_(con
 
 std::shared_ptr<const world::Snapshot> Pipeline::on_vision(std::int64_t receive_ns, std::span<const std::uint8_t> bytes,
                                                            vision::Format format) {
+    if (!take_vision(receive_ns, bytes, format)) return nullptr;
+    return snapshot();
+}
+
+bool Pipeline::take_vision(std::int64_t receive_ns, std::span<const std::uint8_t> bytes, vision::Format format) {
+    taken_.reset();
     auto packet = vision::decode_vision(bytes, &stats_.vision.dropped, format);
     if (!packet) {
         stats_.vision.count(packet.error());
-        return nullptr;
+        return false;
     }
     stats_.vision.count_accepted(packet.value());
     if (packet.value().source != vision::VisionSource::Unknown) vision_source_ = packet.value().source;
     if (packet.value().geometry) on_geometry(packet.value());
-    if (!packet.value().detection) return nullptr;
+    if (!packet.value().detection) return false;
     const vision::DetectionFrame& frame = *packet.value().detection;
     tracker_.process(frame);
     vision_minus_host_s_ = frame.t_sent_s - static_cast<double>(receive_ns) * kNsToS;
+    game_ = referee::on_ball(game_, ball_position(tracker_.estimates()));
+    ++stats_.snapshots;
+    taken_ = Taken{std::move(packet.value()), receive_ns, sequence_++};
+    return true;
+}
 
+std::shared_ptr<const world::Snapshot> Pipeline::snapshot() {
+    if (!taken_) return nullptr;
+    const vision::DetectionFrame& frame = *taken_->packet.detection;
     const tracker::Estimates now = tracker_.estimates();
-    game_ = referee::on_ball(game_, ball_position(now));
     // The next command leaves about now and acts command_latency_s later.
     const auto& latency = config_.tracker.latency;
     const double t_target = frame.t_sent_s + latency.network_latency_s + latency.command_latency_s;
@@ -43,8 +56,8 @@ std::shared_ptr<const world::Snapshot> Pipeline::on_vision(std::int64_t receive_
         tracker::predict_ahead(now, t_target, config_.our_color, commands_, config_.tracker);
 
     world::SnapshotInputs in;
-    in.sequence = sequence_++;
-    in.receive_ns = receive_ns;
+    in.sequence = taken_->sequence;
+    in.receive_ns = taken_->receive_ns;
     in.t_capture_s = tracker_.latest_s();
     in.estimates = &ahead;
     in.field = field_;
@@ -58,12 +71,14 @@ std::shared_ptr<const world::Snapshot> Pipeline::on_vision(std::int64_t receive_
     in.telemetry = telemetry_;
     in.flipped_markings = flipped_markings_;
     in.detection = &frame;
-    ++stats_.snapshots;
-    return std::make_shared<const world::Snapshot>(world::build_snapshot(in));
+    auto out = std::make_shared<const world::Snapshot>(world::build_snapshot(in));
+    taken_.reset();
+    return out;
 }
 
 void Pipeline::on_referee(std::int64_t /*receive_ns: the message carries its own time*/,
                           std::span<const std::uint8_t> bytes) {
+    taken_.reset();  // its snapshot is gone with the next input
     auto message = referee::decode_referee(bytes);
     if (!message) {
         ++stats_.referee_refused;
@@ -86,6 +101,7 @@ void Pipeline::on_geometry(const vision::VisionPacket& packet) {
 }
 
 void Pipeline::on_commands(std::int64_t sent_ns, const codec::CommandFrame& sent) {
+    taken_.reset();  // its snapshot is gone with the next input
     // Without a vision frame there is no clock to put the commands on, and nothing to predict.
     if (!vision_minus_host_s_) {
         stats_.commands_refused += sent.robot_count;
@@ -99,6 +115,7 @@ void Pipeline::on_commands(std::int64_t sent_ns, const codec::CommandFrame& sent
 }
 
 void Pipeline::set_our_color(vision::TeamColor color) {
+    taken_.reset();  // its snapshot is gone with the next input
     if (color == config_.our_color) return;
     config_.our_color = color;
     // The commands sent were for the other colour's robots: they must not move these.
@@ -106,6 +123,7 @@ void Pipeline::set_our_color(vision::TeamColor color) {
 }
 
 void Pipeline::on_telemetry(std::int64_t receive_ns, const codec::Telemetry& telemetry) {
+    taken_.reset();  // its snapshot is gone with the next input
     if (telemetry.robot_id >= telemetry_.size()) {
         ++stats_.telemetry_refused;
         return;

@@ -363,6 +363,39 @@ TEST(Replay, TruncatedLogReplaysWhatItHoldsAndSaysWhere) {
 
 TEST_GROUP(Pipeline){};
 
+TEST(Pipeline, TakingAPacketThenItsSnapshotGivesOnVisionsSnapshot) {
+    const auto packets = still_robot(0.2);
+    perception::Pipeline whole(testkit::pipeline_config());
+    perception::Pipeline steps(testkit::pipeline_config());
+    codec::CommandFrame batch;
+    batch.robot_count = 1;
+    batch.robots[0] = drive(3, 1.5f);
+    for (std::size_t k = 0; k < packets.size(); ++k) {
+        const auto a = whole.on_vision(packets[k].receive_ns, packets[k].bytes);
+        CHECK(steps.take_vision(packets[k].receive_ns, packets[k].bytes));
+        // Every third packet's snapshot asked for: the others' skipped change nothing after.
+        if (k % 3 == 2 || k + 1 == packets.size()) {
+            const auto b = steps.snapshot();
+            CHECK(a != nullptr && b != nullptr);
+            UNSIGNED_LONGS_EQUAL(a->sequence, b->sequence);
+            CHECK(world::digest(*a) == world::digest(*b));
+        }
+        if (k == packets.size() / 2) {
+            whole.on_commands(packets[k].receive_ns, batch);
+            steps.on_commands(packets[k].receive_ns, batch);
+        }
+    }
+    UNSIGNED_LONGS_EQUAL(whole.stats().snapshots, steps.stats().snapshots);
+    // Asked for after another input: gone (it would mix two moments).
+    CHECK(steps.take_vision(packets[0].receive_ns, packets[0].bytes));
+    steps.on_commands(packets[0].receive_ns, batch);
+    CHECK(steps.snapshot() == nullptr);
+    // A packet without a detection frame gives none.
+    const std::vector<std::uint8_t> junk{0xff, 0x01, 0x02};
+    CHECK_FALSE(steps.take_vision(packets[0].receive_ns, junk));
+    CHECK(steps.snapshot() == nullptr);
+}
+
 TEST(Pipeline, SnapshotIsPredictedWithOurCommands) {
     const auto packets = still_robot(0.2);
     perception::Pipeline pipeline(testkit::pipeline_config());

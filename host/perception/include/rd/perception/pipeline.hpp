@@ -46,6 +46,12 @@ class Pipeline {
     // A snapshot for a detection frame; null for geometry-only or refused packets.
     std::shared_ptr<const world::Snapshot> on_vision(std::int64_t receive_ns, std::span<const std::uint8_t> bytes,
                                                      vision::Format format = vision::Format::Current);
+    // The same in two steps, for a caller that needs few of the snapshots (a loop ticking
+    // once per frame of several cameras' packets): take the packet (true: it held a
+    // detection frame), then, before the next input if at all, the snapshot it gives.
+    [[nodiscard]] bool take_vision(std::int64_t receive_ns, std::span<const std::uint8_t> bytes,
+                                   vision::Format format = vision::Format::Current);
+    [[nodiscard]] std::shared_ptr<const world::Snapshot> snapshot();
     void on_referee(std::int64_t receive_ns, std::span<const std::uint8_t> bytes);
     // The command frame just sent to our robots (one broadcast batch, as the robots decode
     // it), and when it left (host clock): their velocities drive the latency compensation.
@@ -76,6 +82,13 @@ class Pipeline {
     std::optional<double> vision_minus_host_s_;  // clock offset, from the latest frame
     std::array<std::optional<world::TelemetryReport>, tracker::kRobotIds> telemetry_;
     std::uint64_t sequence_ = 0;
+    // The detection frame take_vision() took, for snapshot().
+    struct Taken {
+        vision::VisionPacket packet;
+        std::int64_t receive_ns = 0;
+        std::uint64_t sequence = 0;
+    };
+    std::optional<Taken> taken_;
     PipelineStats stats_;
 };
 
