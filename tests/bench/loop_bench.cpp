@@ -6,6 +6,9 @@
 //                         frame for 6 robots (encode, decode), the sink, the feedback to the
 //                         latency compensation. The controller returns a fixed decision, so
 //                         its own cost is not counted.
+//   BM_LoopTickPerFrame   as in rd sim: a tick a frame (the default period), nobody else
+//                         reading snapshots (no store, no digest): the other cameras'
+//                         packets only tracked, their snapshots never built
 //   BM_LoopTickRecording  the same, recording everything to a gzip SSL log (live --record):
 //                         /0 in the loop's thread, /1 in a thread of its own (what rd does)
 //   BM_SnapshotDigest / BM_SnapshotJson: the field walk over one snapshot (22 robots, telemetry)
@@ -123,6 +126,23 @@ void BM_LoopTick(benchmark::State& state) {
     state.counters["ticks"] = static_cast<double>(host_loop.stats().ticks);
 }
 BENCHMARK(BM_LoopTick)->Iterations(10000)->Unit(benchmark::kMicrosecond);
+
+void BM_LoopTickPerFrame(benchmark::State& state) {
+    perception::Pipeline pipeline;
+    loop::ManualClock clock;
+    FixedDecision controller;
+    loop::InProcessSink sink(64);
+    loop::LoopConfig c;
+    c.digest_snapshots = false;
+    loop::HostLoop host_loop({pipeline, clock, &controller, &sink, nullptr, nullptr}, c);
+    run(state, [&](const loop::Packet& p) {
+        clock.set(p.receive_ns + 200'000);
+        benchmark::DoNotOptimize(host_loop.step(p));
+    });
+    if (host_loop.stats().ticks == 0) state.SkipWithError("no ticks");
+    state.counters["ticks"] = static_cast<double>(host_loop.stats().ticks);
+}
+BENCHMARK(BM_LoopTickPerFrame)->Iterations(10000)->Unit(benchmark::kMicrosecond);
 
 void BM_LoopTickRecording(benchmark::State& state) {
     const std::string path = "/tmp/rd_loop_bench_" + std::to_string(::getpid()) + ".log.gz";
