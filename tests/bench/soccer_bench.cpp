@@ -5,6 +5,8 @@
 // Besides Google Benchmark's mean: the median and p99 of single frames, in wall time
 // (p50_us, p99_us) and in this thread's CPU time (cpu_p50_us, cpu_p99_us: a shared
 // machine's preemption left out).
+// And the largest single piece of a frame, the goal's widest opening as seen from a spot
+// (BM_WidestOpening: the open-spot ranking's grid of spots, six blockers; calls/s).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -15,6 +17,8 @@
 
 #include "kinematic_world.hpp"
 #include "rd/soccer/engine.hpp"
+#include "rd/soccer/field.hpp"
+#include "rd/soccer/geometry.hpp"
 
 namespace {
 
@@ -104,6 +108,22 @@ void BM_SoccerFrameStop6v6(benchmark::State& state) {
     run(state, frames);
 }
 BENCHMARK(BM_SoccerFrameStop6v6)->Unit(benchmark::kMicrosecond);
+
+void BM_WidestOpening(benchmark::State& state) {
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> x(-0.5, 4.0), y(-2.5, 2.5);
+    std::vector<soccer::Circle> them;
+    for (int i = 0; i < 6; ++i) them.push_back({{x(rng), y(rng)}, soccer::kRobotRadius_m});
+    std::vector<Eigen::Vector2d> spots;
+    for (double sx = -0.5; sx <= 4.0; sx += 0.5)
+        for (double sy = -2.5; sy <= 2.5 + 1e-9; sy += 0.5) spots.emplace_back(sx, sy);
+    const Eigen::Vector2d a(4.5, -0.5), b(4.5, 0.5);
+    for (auto _ : state)
+        for (const Eigen::Vector2d& p : spots) benchmark::DoNotOptimize(soccer::widest_opening(p, a, b, them));
+    state.counters["calls/s"] =
+        benchmark::Counter(static_cast<double>(state.iterations() * spots.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_WidestOpening)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
