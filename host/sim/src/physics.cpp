@@ -27,13 +27,24 @@ btScalar s(double v) { return static_cast<btScalar>(v); }
 
 // Bullet's world, spared work whose result nobody reads: to find the bodies that sweep
 // (continuous collision detection) Bullet predicts every body's motion, then integrates
-// them all anyway; only the ball sweeps.
+// them all anyway; only the ball sweeps. A robot's predicted place would only stretch its
+// bounding box by its millimetre of travel, well inside the 2 cm that box keeps round it.
 class FieldWorld final : public btDiscreteDynamicsWorld {
    public:
     using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
     void set_sweeping(btRigidBody* body) { sweeping_ = body; }
 
    protected:
+    void predictUnconstraintMotion(btScalar h) override {
+        for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+            btRigidBody* body = m_nonStaticRigidBodies[i];
+            body->applyDamping(h);
+            if (body == sweeping_)
+                body->predictIntegratedTransform(h, body->getInterpolationWorldTransform());
+            else
+                body->setInterpolationWorldTransform(body->getWorldTransform());
+        }
+    }
     void createPredictiveContacts(btScalar h) override {
         releasePredictiveContacts();
         if (sweeping_ != nullptr) createPredictiveContactsInternal(&sweeping_, 1, h);
