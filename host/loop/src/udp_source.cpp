@@ -30,4 +30,20 @@ Result<SourceStatus, SourceError> UdpSource::next(Packet& out, int wait_ms) {
     return SourceStatus::Idle;
 }
 
+Result<SourceStatus, SourceError> UdpSource::next_waiting(Packet& out, Waiting& waiting, int wait_ms) {
+    if (waiting.vision + waiting.referee == 0) return SourceStatus::Idle;
+    // As next(): the other socket first this time; the first that holds something.
+    referee_first_ = !referee_first_;
+    const bool referee = referee_first_ ? waiting.referee > 0 : waiting.vision == 0;
+    vision::UdpReceiver& rx = referee ? referee_ : vision_;
+    const PacketKind kind = referee ? PacketKind::Referee : PacketKind::Vision;
+    auto r = take(rx, kind, out);
+    if (r && r.value() != SourceStatus::Packet && wait_ms > 0) {
+        const std::array<const vision::UdpReceiver*, 1> socket{&rx};
+        if (vision::UdpReceiver::wait_any(socket, wait_ms)) r = take(rx, kind, out);
+    }
+    if (r && r.value() == SourceStatus::Packet) --(referee ? waiting.referee : waiting.vision);
+    return r;
+}
+
 }  // namespace rd::loop

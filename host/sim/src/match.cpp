@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <tuple>
 
 namespace rd::sim {
 
@@ -185,22 +186,22 @@ Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
     }
     // Each team's datagrams (a frame's camera packets in one system call), then its loop
     // takes exactly those: with two threads, each team's sending too is on its own.
-    std::array<std::size_t, 2> count{};
+    std::array<loop::UdpSource::Waiting, 2> sent{};
     std::array<Result<Ok, MatchError>, 2> received{Ok{}, Ok{}};
     const auto send_and_receive = [&](std::size_t t) {
-        for (auto [to, batch] :
-             {std::pair{&vision_out_[t], &vision_due_}, std::pair{&referee_out_[t], &referee_due_}}) {
+        for (auto [to, batch, count] : {std::tuple{&vision_out_[t], &vision_due_, &sent[t].vision},
+                                        std::tuple{&referee_out_[t], &referee_due_, &sent[t].referee}}) {
             if (batch->empty()) continue;
             for (UdpSender& u : *to) {
                 if (auto s = u.send(*batch); !s) {
                     received[t] = fail(MatchError::Run, s.message());
                     return;
                 }
-                count[t] += batch->size();
+                *count += batch->size();
             }
         }
-        if (!teams_[t] || count[t] == 0) return;
-        if (auto r = teams_[t]->receive(count[t]); !r) received[t] = fail(MatchError::Run, r.message());
+        if (!teams_[t] || sent[t].vision + sent[t].referee == 0) return;
+        if (auto r = teams_[t]->receive(sent[t]); !r) received[t] = fail(MatchError::Run, r.message());
     };
     const auto start = std::chrono::steady_clock::now();
     const bool both = teams_[0] && teams_[1] && (due > 0 || !referee_due_.empty());
@@ -216,7 +217,7 @@ Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
     vision_pending_.erase(vision_pending_.begin(), vision_pending_.begin() + static_cast<std::ptrdiff_t>(due));
     for (const auto& r : received)
         if (!r) return r;
-    if (count[0] + count[1] == 0) return Ok{};
+    if (sent[0].vision + sent[0].referee + sent[1].vision + sent[1].referee == 0) return Ok{};
     host_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (due > 0) ++frames_;
     return Ok{};

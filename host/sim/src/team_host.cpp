@@ -59,13 +59,12 @@ Result<std::unique_ptr<TeamHost>, TeamError> TeamHost::open(SimWorld& world, Tea
     return t;
 }
 
-Result<Ok, TeamError> TeamHost::receive(std::size_t count) {
-    for (std::size_t got = 0; got < count;) {
-        auto r = source_->next(packet_, kDatagramWaitMs);
+Result<Ok, TeamError> TeamHost::receive(loop::UdpSource::Waiting sent) {
+    while (sent.vision + sent.referee > 0) {
+        auto r = source_->next_waiting(packet_, sent, kDatagramWaitMs);
         if (!r) return fail(TeamError::Lost, "receive: " + r.message());
         if (r.value() != loop::SourceStatus::Packet)
             return fail(TeamError::Lost, "a datagram the simulator sent did not arrive within 2 s");
-        ++got;
         if (auto s = loop_->step(packet_); !s) return fail(TeamError::Record, "recording: " + s.message());
     }
     if (between_packets_) between_packets_();

@@ -10,6 +10,12 @@
 #include "rd/loop/chase_controller.hpp"
 #include "rd/loop/queue_source.hpp"
 #include "rd/loop/recorder.hpp"
+#include "rd/loop/udp_source.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 // Last: CppUTest redefines new for leak detection.
 #include <CppUTest/TestHarness.h>
@@ -71,6 +77,58 @@ TEST(BatchRecord, DamagedRecordsAreRefusedWithTheirReason) {
 }
 
 TEST_GROUP(Sources){};
+
+namespace {
+
+void send_to(std::uint16_t port, std::uint8_t tag) {
+    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(port);
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const std::uint8_t byte = tag;
+    CHECK(::sendto(fd, &byte, 1, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to) == 1);
+    ::close(fd);
+}
+
+struct UdpPair {
+    vision::UdpReceiver vision = std::move(vision::UdpReceiver::open({"", 0, "127.0.0.1"}).value());
+    vision::UdpReceiver referee = std::move(vision::UdpReceiver::open({"", 0, "127.0.0.1"}).value());
+    void send(std::uint8_t vision_n, std::uint8_t referee_n) {
+        for (std::uint8_t i = 0; i < vision_n; ++i) send_to(vision.local_port(), static_cast<std::uint8_t>(10 + i));
+        for (std::uint8_t i = 0; i < referee_n; ++i) send_to(referee.local_port(), static_cast<std::uint8_t>(20 + i));
+    }
+};
+
+}  // namespace
+
+TEST(Sources, UdpSourceTakingWhatIsKnownToWaitGivesNextsOrderWithoutAskingEmptySockets) {
+    loop::ManualClock clock;
+    UdpPair asked, told;
+    loop::UdpSource by_asking(asked.vision, asked.referee, clock);
+    loop::UdpSource by_count(told.vision, told.referee, clock);
+    loop::Packet a, b;
+    // Three rounds as a simulator's frames: vision packets and a referee message or none.
+    for (const auto& [v, r] : {std::pair<std::uint8_t, std::uint8_t>{4, 1}, {4, 0}, {1, 2}}) {
+        asked.send(v, r);
+        told.send(v, r);
+        loop::UdpSource::Waiting waiting{v, r};
+        for (int i = 0; i < v + r; ++i) {
+            CHECK(by_asking.next(a, 1000).value() == loop::SourceStatus::Packet);
+            CHECK(by_count.next_waiting(b, waiting, 1000).value() == loop::SourceStatus::Packet);
+            CHECK(a.kind == b.kind);
+            CHECK(a.bytes == b.bytes);
+        }
+        UNSIGNED_LONGS_EQUAL(0, waiting.vision + waiting.referee);
+        CHECK(by_count.next_waiting(b, waiting, 1000).value() == loop::SourceStatus::Idle);
+    }
+    // A datagram it is not told of stays where it is.
+    told.send(0, 1);
+    loop::UdpSource::Waiting none{};
+    CHECK(by_count.next_waiting(b, none, 1000).value() == loop::SourceStatus::Idle);
+    CHECK(by_count.next(b, 1000).value() == loop::SourceStatus::Packet);
+    CHECK(b.kind == loop::PacketKind::Referee);
+}
 
 TEST(Sources, LogSourceGivesOurRecordsAndSkipsOthersAndDrivesTheClock) {
     const std::string path = testkit::temp_path("_kinds.log");

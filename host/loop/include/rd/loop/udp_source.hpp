@@ -2,6 +2,7 @@
 // Live input: SSL-Vision and the game controller on their UDP sockets, each datagram
 // stamped with the clock when it is read.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "rd/loop/clock.hpp"
@@ -15,6 +16,17 @@ class UdpSource final : public PacketSource {
     UdpSource(vision::UdpReceiver& vision, vision::UdpReceiver& referee, const Clock& clock)
         : vision_(vision), referee_(referee), clock_(clock) {}
     [[nodiscard]] Result<SourceStatus, SourceError> next(Packet& out, int wait_ms) override;
+
+    // What is known to be waiting on each socket (its sender says so: the simulator).
+    struct Waiting {
+        std::size_t vision = 0;
+        std::size_t referee = 0;
+    };
+    // The packet next() would give when the sockets hold `waiting`, without asking one that
+    // holds none (on a loaded machine a read that finds nothing is a costly system call);
+    // the packet is counted off. Idle when nothing is waiting, or when what is waiting has
+    // not come within wait_ms.
+    [[nodiscard]] Result<SourceStatus, SourceError> next_waiting(Packet& out, Waiting& waiting, int wait_ms);
 
    private:
     // One datagram from `rx` if it has one now.

@@ -68,8 +68,8 @@ class TeamHost {
 
     [[nodiscard]] std::uint16_t vision_port() const { return vision_rx_.local_port(); }
     [[nodiscard]] std::uint16_t referee_port() const { return referee_rx_.local_port(); }
-    // Takes the `count` datagrams just sent to its sockets and steps the loop with each.
-    [[nodiscard]] Result<Ok, TeamError> receive(std::size_t count);
+    // Takes the datagrams just sent to its sockets (so many of each) and steps the loop with each.
+    [[nodiscard]] Result<Ok, TeamError> receive(loop::UdpSource::Waiting sent);
     // Once a millisecond: the radio's bytes both ways; telemetry into the loop.
     [[nodiscard]] Result<Ok, TeamError> poll_radio(std::int64_t now_ns);
 
