@@ -4,13 +4,13 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)  # the robot hull's test compares with Bullet's own hull
 add_executable(sim_tests physics_test.cpp robot_contact_test.cpp robot_hull_test.cpp vision_emitter_test.cpp game_controller_test.cpp
-                         match_stats_test.cpp remote_decoders_test.cpp control_ports_test.cpp match_control_test.cpp
+                         match_stats_test.cpp remote_decoders_test.cpp control_ports_test.cpp match_control_test.cpp side_worker_test.cpp
                          udp_sender_test.cpp)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/host/support ${PROJECT_SOURCE_DIR}/host/sim/src)
 target_link_libraries(sim_tests PRIVATE rd_sim rd_radio_open rd_perception_test_main rd_cpputest PkgConfig::BULLET)
 rd_target_defaults(sim_tests)
 rd_add_cpputest(sim_tests GROUPS Physics RobotContact RobotHull VisionEmitter GameController MatchStats RemoteDecoders ControlPorts MatchControl
-                MatchSteering UdpSender)
+                MatchSteering UdpSender SideWorker)
 
 rd_add_test(rd-sim-e2e
     COMMAND ${CMAKE_COMMAND} -DRD=$<TARGET_FILE:rd> -DWORK=${CMAKE_CURRENT_BINARY_DIR}

@@ -3,10 +3,15 @@
 // within a vision frame (each reads its own socket and writes its own modem), so running
 // them side by side gives the same bytes as running them one after the other: the match
 // stays deterministic, and a frame costs the slower team's time instead of both.
+//
+// Whichever thread comes to the worker's job first runs it: the caller, done with its own
+// part, takes it if the worker has not begun it (still waking, or not given a core on a
+// busy machine), and otherwise watches for the end of it (a frame's work is far shorter
+// than putting a thread to sleep and waking it) before it sleeps.
 
-#include <condition_variable>
+#include <atomic>
+#include <cstdint>
 #include <functional>
-#include <mutex>
 #include <thread>
 
 namespace rd::sim {
@@ -18,18 +23,17 @@ class SideWorker {
     SideWorker(const SideWorker&) = delete;
     SideWorker& operator=(const SideWorker&) = delete;
 
-    // Runs `job` on the worker and `here` on the calling thread; returns when both are done.
+    // Runs `job` on the worker (or here) and `here` on the calling thread; returns when both are done.
     void run_beside(const std::function<void()>& job, const std::function<void()>& here);
 
    private:
     void serve();
 
-    std::mutex mutex_;
-    std::condition_variable wake_;
-    std::condition_variable done_;
-    const std::function<void()>* job_ = nullptr;
-    bool busy_ = false;
-    bool quit_ = false;
+    const std::function<void()>* job_ = nullptr;  // written before taken_ is cleared, read once it is won
+    std::atomic<bool> taken_{true};               // the job posted last has been begun (by either thread)
+    std::atomic<std::uint32_t> posted_{0};        // jobs handed over
+    std::atomic<std::uint32_t> done_{0};          // jobs the worker has finished with
+    std::atomic<bool> quit_{false};
     std::thread thread_;  // last: it starts once the members it uses exist
 };
 
