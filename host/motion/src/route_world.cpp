@@ -20,7 +20,9 @@ RouteWorld::RouteWorld(const RouteRequest& request)
     : r_(request), area_margin_(request.robot_radius_m + request.clearance_m) {
     const auto add = [&](const Obstacle& o) {
         const double radius = o.radius_m + r_.robot_radius_m + r_.clearance_m;
-        discs_.push_back({o.pos, o.vel, radius, hit_depth(radius - (r_.robot.pos - o.pos).norm())});
+        const double depth = hit_depth(radius - (r_.robot.pos - o.pos).norm());
+        const double within = radius - depth;
+        discs_.push_back({o.pos, o.vel, radius, depth, within > 0.0 ? within * within : -1.0});
     };
     discs_.reserve(request.obstacles.size() + 1);
     for (const Obstacle& o : request.obstacles) add(o);
@@ -43,10 +45,10 @@ bool RouteWorld::hits(const Eigen::Vector2d& p, double t) const {
     if (field_depth(p) > field_hit_depth_) return true;
     if (r_.avoid_our_defense && r_.field.our_defense_depth(p, area_margin_) > our_hit_depth_) return true;
     if (r_.avoid_their_defense && r_.field.their_defense_depth(p, area_margin_) > their_hit_depth_) return true;
-    for (const Disc& d : discs_) {
-        const double depth = d.radius - (p - disc_at(d, t)).norm();
-        if (depth > d.hit_depth) return true;
-    }
+    // Squared distances: no square root per disc and sample (the test runs for every robot's
+    // every candidate route, every 40 ms along it).
+    for (const Disc& d : discs_)
+        if ((p - disc_at(d, t)).squaredNorm() < d.hit_within_sq) return true;
     return false;
 }
 

@@ -33,6 +33,8 @@ class RouteWorld {
         Eigen::Vector2d pos, vel;
         double radius;     // inflated by the robot radius and the clearance
         double hit_depth;  // deeper than this is a hit (it may start inside)
+        // Nearer the centre than this is that hit: (radius - hit_depth)^2, -1 if never.
+        double hit_within_sq;
     };
     [[nodiscard]] Eigen::Vector2d disc_at(const Disc& d, double t) const;
     [[nodiscard]] double field_depth(const Eigen::Vector2d& p) const;
