@@ -1,5 +1,7 @@
 #include "rd/loop/udp_source.hpp"
 
+#include <algorithm>
+
 namespace rd::loop {
 
 Result<SourceStatus, SourceError> UdpSource::take(vision::UdpReceiver& rx, PacketKind kind, Packet& out) {
@@ -30,19 +32,43 @@ Result<SourceStatus, SourceError> UdpSource::next(Packet& out, int wait_ms) {
     return SourceStatus::Idle;
 }
 
+Result<SourceStatus, SourceError> UdpSource::take_ahead(vision::UdpReceiver& rx, ReadAhead& ahead, std::size_t waiting,
+                                                        PacketKind kind, Packet& out) {
+    if (ahead.count == 0) {
+        if (ahead.slots.empty()) ahead.slots.assign(ReadAhead::kSlots, std::vector<std::uint8_t>(buffer_.size()));
+        std::array<std::span<std::uint8_t>, ReadAhead::kSlots> buffers;
+        const std::size_t n = std::min(waiting, ReadAhead::kSlots);
+        for (std::size_t i = 0; i < n; ++i) buffers[i] = ahead.slots[i];
+        auto got = rx.receive_waiting(std::span(buffers).first(n), ahead.sizes);
+        if (!got) return fail(SourceError::Receive, got.message());
+        ahead.head = 0;
+        ahead.count = got.value();
+        if (ahead.count == 0) return SourceStatus::Idle;
+    }
+    const auto& slot = ahead.slots[ahead.head];
+    out.receive_ns = clock_.now_ns();
+    out.kind = kind;
+    out.bytes.assign(slot.begin(), slot.begin() + static_cast<std::ptrdiff_t>(ahead.sizes[ahead.head]));
+    ++ahead.head;
+    --ahead.count;
+    return SourceStatus::Packet;
+}
+
 Result<SourceStatus, SourceError> UdpSource::next_waiting(Packet& out, Waiting& waiting, int wait_ms) {
     if (waiting.vision + waiting.referee == 0) return SourceStatus::Idle;
     // As next(): the other socket first this time; the first that holds something.
     referee_first_ = !referee_first_;
     const bool referee = referee_first_ ? waiting.referee > 0 : waiting.vision == 0;
     vision::UdpReceiver& rx = referee ? referee_ : vision_;
+    ReadAhead& ahead = referee ? referee_ahead_ : vision_ahead_;
+    std::size_t& left = referee ? waiting.referee : waiting.vision;
     const PacketKind kind = referee ? PacketKind::Referee : PacketKind::Vision;
-    auto r = take(rx, kind, out);
+    auto r = take_ahead(rx, ahead, left, kind, out);
     if (r && r.value() != SourceStatus::Packet && wait_ms > 0) {
         const std::array<const vision::UdpReceiver*, 1> socket{&rx};
-        if (vision::UdpReceiver::wait_any(socket, wait_ms)) r = take(rx, kind, out);
+        if (vision::UdpReceiver::wait_any(socket, wait_ms)) r = take_ahead(rx, ahead, left, kind, out);
     }
-    if (r && r.value() == SourceStatus::Packet) --(referee ? waiting.referee : waiting.vision);
+    if (r && r.value() == SourceStatus::Packet) --left;
     return r;
 }
 

@@ -4,6 +4,7 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -117,6 +118,32 @@ Result<std::optional<std::size_t>, SocketError> UdpReceiver::receive(std::span<s
         return fail(SocketError::Receive, "datagram of " + std::to_string(size) + " bytes truncated");
     }
     return std::optional<std::size_t>{size};
+}
+
+Result<std::size_t, SocketError> UdpReceiver::receive_waiting(std::span<const std::span<std::uint8_t>> buffers,
+                                                               std::span<std::size_t> sizes) {
+    constexpr std::size_t kMaxBatch = 16;
+    const std::size_t n = std::min({buffers.size(), sizes.size(), kMaxBatch});
+    if (n == 0) return std::size_t{0};
+    std::array<iovec, kMaxBatch> iov{};
+    std::array<mmsghdr, kMaxBatch> messages{};
+    for (std::size_t i = 0; i < n; ++i) {
+        iov[i] = iovec{buffers[i].data(), buffers[i].size()};
+        messages[i].msg_hdr.msg_iov = &iov[i];
+        messages[i].msg_hdr.msg_iovlen = 1;
+    }
+    const int got = ::recvmmsg(fd_, messages.data(), static_cast<unsigned>(n), MSG_DONTWAIT, nullptr);
+    if (got < 0) {
+        if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return std::size_t{0};
+        return fail(SocketError::Receive, errno_text("recvmmsg"));
+    }
+    for (std::size_t i = 0; i < static_cast<std::size_t>(got); ++i) {
+        if ((messages[i].msg_hdr.msg_flags & MSG_TRUNC) != 0)
+            return fail(SocketError::Receive,
+                        "a datagram larger than " + std::to_string(buffers[i].size()) + " bytes truncated");
+        sizes[i] = messages[i].msg_len;
+    }
+    return static_cast<std::size_t>(got);
 }
 
 }  // namespace rd::vision

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <span>
 
 #include "rd/vision/udp_receiver.hpp"
 
@@ -67,6 +68,34 @@ TEST(UdpReceiver, TruncatedDatagramIsAnError) {
     send_to_loopback(rx.value().local_port(), msg.data(), msg.size());
     std::array<std::uint8_t, 8> small{};
     const auto got = rx.value().receive(small, 1000);
+    CHECK_FALSE(got.ok());
+    CHECK(got.error() == SocketError::Receive);
+}
+
+TEST(UdpReceiver, ReceivesWhatWaitsInOneCallUpToItsBuffers) {
+    auto rx = UdpReceiver::open(unicast_any_port());
+    for (std::uint8_t i = 1; i <= 3; ++i) {
+        const std::array<std::uint8_t, 3> msg{i, i, i};
+        send_to_loopback(rx.value().local_port(), msg.data(), i);  // 1, 2 and 3 bytes
+    }
+    std::array<std::array<std::uint8_t, 16>, 2> slots{};
+    const std::array<std::span<std::uint8_t>, 2> buffers{slots[0], slots[1]};
+    std::array<std::size_t, 2> sizes{};
+    auto got = rx.value().receive_waiting(buffers, sizes);  // two buffers: the first two
+    CHECK(got.ok());
+    LONGS_EQUAL(2, got.value());
+    LONGS_EQUAL(1, sizes[0]);
+    LONGS_EQUAL(2, sizes[1]);
+    BYTES_EQUAL(2, slots[1][1]);
+    got = rx.value().receive_waiting(buffers, sizes);  // the third, then nothing (no wait)
+    LONGS_EQUAL(1, got.value());
+    LONGS_EQUAL(3, sizes[0]);
+    BYTES_EQUAL(3, slots[0][2]);
+    LONGS_EQUAL(0, rx.value().receive_waiting(buffers, sizes).value());
+    // Too large for its buffer: an error, as receive() says.
+    const std::array<std::uint8_t, 32> big{};
+    send_to_loopback(rx.value().local_port(), big.data(), big.size());
+    got = rx.value().receive_waiting(buffers, sizes);
     CHECK_FALSE(got.ok());
     CHECK(got.error() == SocketError::Receive);
 }

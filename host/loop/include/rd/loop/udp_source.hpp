@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "rd/loop/clock.hpp"
 #include "rd/loop/packet.hpp"
@@ -23,20 +24,33 @@ class UdpSource final : public PacketSource {
         std::size_t referee = 0;
     };
     // The packet next() would give when the sockets hold `waiting`, without asking one that
-    // holds none (on a loaded machine a read that finds nothing is a costly system call);
-    // the packet is counted off. Idle when nothing is waiting, or when what is waiting has
-    // not come within wait_ms.
+    // holds none (a read that finds nothing is a system call for nothing) and reading what
+    // waits on a socket in one call; the packet is counted off. Idle when nothing is
+    // waiting, or when what is waiting has not come within wait_ms.
     [[nodiscard]] Result<SourceStatus, SourceError> next_waiting(Packet& out, Waiting& waiting, int wait_ms);
 
    private:
     // One datagram from `rx` if it has one now.
     [[nodiscard]] Result<SourceStatus, SourceError> take(vision::UdpReceiver& rx, PacketKind kind, Packet& out);
 
+    // Datagrams read ahead from one socket (next_waiting), oldest first.
+    struct ReadAhead {
+        static constexpr std::size_t kSlots = 8;
+        std::vector<std::vector<std::uint8_t>> slots;  // the largest UDP datagram each, once used
+        std::array<std::size_t, kSlots> sizes{};
+        std::size_t head = 0;
+        std::size_t count = 0;
+    };
+    [[nodiscard]] Result<SourceStatus, SourceError> take_ahead(vision::UdpReceiver& rx, ReadAhead& ahead,
+                                                               std::size_t waiting, PacketKind kind, Packet& out);
+
     vision::UdpReceiver& vision_;
     vision::UdpReceiver& referee_;
     const Clock& clock_;
     std::array<std::uint8_t, 65536> buffer_{};  // the largest UDP datagram
     bool referee_first_ = false;                // alternate, so neither socket starves the other
+    ReadAhead vision_ahead_;
+    ReadAhead referee_ahead_;
 };
 
 }  // namespace rd::loop

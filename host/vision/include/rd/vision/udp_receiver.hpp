@@ -32,6 +32,10 @@ class UdpReceiver {
     // Datagrams larger than `buffer` are truncated by the kernel and reported as such.
     [[nodiscard]] Result<std::optional<std::size_t>, SocketError> receive(std::span<std::uint8_t> buffer,
                                                                           int timeout_ms);
+    // The datagrams waiting now, up to one per buffer, in one system call (no wait): how
+    // many, each one's size in `sizes`. A datagram larger than its buffer is an error.
+    [[nodiscard]] Result<std::size_t, SocketError> receive_waiting(std::span<const std::span<std::uint8_t>> buffers,
+                                                                   std::span<std::size_t> sizes);
     [[nodiscard]] std::uint16_t local_port() const { return port_; }
     // Waits at most timeout_ms until any of the receivers has a datagram; false on timeout.
     [[nodiscard]] static bool wait_any(std::span<const UdpReceiver* const> receivers, int timeout_ms);
