@@ -26,7 +26,8 @@ class UdpSource final : public PacketSource {
     // The packet next() would give when the sockets hold `waiting`, without asking one that
     // holds none (a read that finds nothing is a system call for nothing) and reading what
     // waits on a socket in one call; the packet is counted off. Idle when nothing is
-    // waiting, or when what is waiting has not come within wait_ms.
+    // waiting, or when what is waiting has not come within wait_ms. It never reads more than
+    // it is told waits: once `waiting` is down to none it holds nothing, and next() may follow.
     [[nodiscard]] Result<SourceStatus, SourceError> next_waiting(Packet& out, Waiting& waiting, int wait_ms);
 
    private:
