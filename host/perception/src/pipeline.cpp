@@ -10,9 +10,9 @@ namespace {
 
 constexpr double kNsToS = 1e-9;
 
-std::optional<Eigen::Vector2d> ball_position(const tracker::Estimates& e) {
-    if (!e.ball) return std::nullopt;
-    return e.ball->pos_m;
+std::optional<Eigen::Vector2d> ball_position(const std::optional<tracker::BallEstimate>& ball) {
+    if (!ball) return std::nullopt;
+    return ball->pos_m;
 }
 
 }  // namespace
@@ -39,7 +39,7 @@ bool Pipeline::take_vision(std::int64_t receive_ns, std::span<const std::uint8_t
     const vision::DetectionFrame& frame = *packet.value().detection;
     tracker_.process(frame);
     vision_minus_host_s_ = frame.t_sent_s - static_cast<double>(receive_ns) * kNsToS;
-    game_ = referee::on_ball(game_, ball_position(tracker_.estimates()));
+    game_ = referee::on_ball(game_, ball_position(tracker_.ball_estimate()));
     ++stats_.snapshots;
     taken_ = Taken{std::move(packet.value()), receive_ns, sequence_++};
     return true;
@@ -86,7 +86,7 @@ void Pipeline::on_referee(std::int64_t /*receive_ns: the message carries its own
     }
     ++stats_.referee_accepted;
     if (message.value().unknown.any()) ++stats_.referee_unknown_values;
-    game_ = referee::on_referee(game_, message.value(), ball_position(tracker_.estimates()));
+    game_ = referee::on_referee(game_, message.value(), ball_position(tracker_.ball_estimate()));
     referee_ = std::move(message.value());
 }
 

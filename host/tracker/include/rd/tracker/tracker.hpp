@@ -25,6 +25,8 @@ class Tracker {
                       std::span<const vision::CameraInfo> cameras = {});
     // Estimates at the latest frame time seen.
     [[nodiscard]] Estimates estimates() const;
+    // The ball's part of estimates() alone (no robot's estimate computed).
+    [[nodiscard]] std::optional<BallEstimate> ball_estimate() const { return ball_.estimate(latest_s()); }
     [[nodiscard]] double latest_s() const { return latest_s_.value_or(0.0); }
     [[nodiscard]] const TrackerConfig& config() const { return config_; }
     [[nodiscard]] const BallTrackerStats& ball_stats() const { return ball_.stats(); }
