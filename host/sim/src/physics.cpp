@@ -91,7 +91,8 @@ struct Physics::Bullet {
 Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& body, const BallParams& ball)
     : field_(field), body_(body), ball_params_(ball), bullet_(std::make_unique<Bullet>()) {
     auto& b = *bullet_;
-    b.dispatcher.registerCollisionCreateFunc(CUSTOM_POLYHEDRAL_SHAPE_TYPE, CUSTOM_POLYHEDRAL_SHAPE_TYPE, &b.robot_pairs);
+    b.dispatcher.registerCollisionCreateFunc(CUSTOM_POLYHEDRAL_SHAPE_TYPE, CUSTOM_POLYHEDRAL_SHAPE_TYPE,
+                                             &b.robot_pairs);
     b.world.setGravity(btVector3(0, 0, s(-9.81)));
     b.world.setForceUpdateAllAabbs(false);
     // The floor: the ball's friction with it is modelled by hand (apply_ball_floor).

@@ -120,8 +120,8 @@ OutlineContact clipped(const RobotHull::Outline& o, std::size_t edge, const Poin
 
 }  // namespace
 
-OutlineContact outline_contact(const RobotHull::Outline& a, const RobotHull::Outline& b, float x, float y,
-                               float cos_b, float sin_b) {
+OutlineContact outline_contact(const RobotHull::Outline& a, const RobotHull::Outline& b, float x, float y, float cos_b,
+                               float sin_b) {
     // b's points in a's frame, a's in b's: each outline's edges tested against the other.
     const Points b_in_a = placed(b, x, y, cos_b, sin_b);
     const Points a_in_b = placed(a, -cos_b * x - sin_b * y, sin_b * x - cos_b * y, cos_b, -sin_b);

@@ -8,11 +8,11 @@
 // play) made that the simulator's largest cost. The contact it reports is Bullet's
 // (into the pair's persistent manifold, the margins around the hulls, the normal from
 // the second body to the first, the depth negative in an overlap), with both ends of
-// an edge lying along another (as Bullet's polyhedral clipping would give), so that a
-// flat push stays straight.
-#include <btBulletCollisionCommon.h>
+// an edge lying along another (as Bullet's polyhedral clipping would give), so that two
+// flat faces pressed together bear on both ends.
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
+#include <btBulletCollisionCommon.h>
 
 #include <array>
 

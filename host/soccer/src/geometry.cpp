@@ -53,8 +53,9 @@ std::optional<Opening> widest_opening(const Eigen::Vector2d& from, const Eigen::
     std::array<std::pair<double, double>, kInline> inline_shadows;
     std::vector<std::pair<double, double>> more;
     if (blockers.size() > kInline) more.resize(blockers.size());
-    const std::span<std::pair<double, double>> room =
-        more.empty() ? std::span<std::pair<double, double>>(inline_shadows) : std::span<std::pair<double, double>>(more);
+    const std::span<std::pair<double, double>> room = more.empty()
+                                                          ? std::span<std::pair<double, double>>(inline_shadows)
+                                                          : std::span<std::pair<double, double>>(more);
     std::size_t shadows = 0;
     for (const Circle& c : blockers) {
         const Eigen::Vector2d rel = c.centre - from;

@@ -121,7 +121,7 @@ Result<std::optional<std::size_t>, SocketError> UdpReceiver::receive(std::span<s
 }
 
 Result<std::size_t, SocketError> UdpReceiver::receive_waiting(std::span<const std::span<std::uint8_t>> buffers,
-                                                               std::span<std::size_t> sizes) {
+                                                              std::span<std::size_t> sizes) {
     constexpr std::size_t kMaxBatch = 16;
     const std::size_t n = std::min({buffers.size(), sizes.size(), kMaxBatch});
     if (n == 0) return std::size_t{0};
