@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "robot_contact.hpp"
 #include "robot_hull.hpp"
 
 namespace rd::sim {
@@ -26,13 +27,24 @@ btScalar s(double v) { return static_cast<btScalar>(v); }
 
 // Bullet's world, spared work whose result nobody reads: to find the bodies that sweep
 // (continuous collision detection) Bullet predicts every body's motion, then integrates
-// them all anyway; only the ball sweeps.
+// them all anyway; only the ball sweeps. A robot's predicted place would only stretch its
+// bounding box by its millimetre of travel, well inside the 2 cm that box keeps round it.
 class FieldWorld final : public btDiscreteDynamicsWorld {
    public:
     using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
     void set_sweeping(btRigidBody* body) { sweeping_ = body; }
 
    protected:
+    void predictUnconstraintMotion(btScalar h) override {
+        for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+            btRigidBody* body = m_nonStaticRigidBodies[i];
+            body->applyDamping(h);
+            if (body == sweeping_)
+                body->predictIntegratedTransform(h, body->getInterpolationWorldTransform());
+            else
+                body->setInterpolationWorldTransform(body->getWorldTransform());
+        }
+    }
     void createPredictiveContacts(btScalar h) override {
         releasePredictiveContacts();
         if (sweeping_ != nullptr) createPredictiveContactsInternal(&sweeping_, 1, h);
@@ -44,6 +56,7 @@ class FieldWorld final : public btDiscreteDynamicsWorld {
 
 struct Physics::Bullet {
     btDefaultCollisionConfiguration config;
+    RobotContactAlgorithm::CreateFunc robot_pairs;  // robot against robot: in the plane
     btCollisionDispatcher dispatcher{&config};
     // Few bodies in a known box; no ray casts, so no tree kept for them beside the sweep.
     btAxisSweep3 broadphase{btVector3(-20, -20, -5), btVector3(20, 20, 10), 64, nullptr, true};
@@ -78,6 +91,8 @@ struct Physics::Bullet {
 Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& body, const BallParams& ball)
     : field_(field), body_(body), ball_params_(ball), bullet_(std::make_unique<Bullet>()) {
     auto& b = *bullet_;
+    b.dispatcher.registerCollisionCreateFunc(CUSTOM_POLYHEDRAL_SHAPE_TYPE, CUSTOM_POLYHEDRAL_SHAPE_TYPE,
+                                             &b.robot_pairs);
     b.world.setGravity(btVector3(0, 0, s(-9.81)));
     b.world.setForceUpdateAllAabbs(false);
     // The floor: the ball's friction with it is modelled by hand (apply_ball_floor).
