@@ -71,6 +71,16 @@ void MotionController::limit_acceleration(float dt_s) {
     const float linear = (status_.braking ? config_.brake_decel_mps2 : config_.max_linear_accel_mps2) * dt_s;
     const float angular =
         (status_.braking ? config_.brake_angular_decel_radps2 : config_.max_angular_accel_radps2) * dt_s;
+    // The setpoint is a velocity over the floor written in the body's frame: as the body
+    // turns, the same motion over the floor reads turned back by as much. Without this a
+    // robot driving while it spins fast asks its wheels for more than the acceleration
+    // limit gives, and its path curls (90 degrees off at 6 rad/s and 1 m/s).
+    const float turn = -status_.setpoint.omega_radps * dt_s;  // small: at most 0.1 rad a tick
+    const float c = 1.0f - 0.5f * turn * turn;
+    const float s = turn * (1.0f - turn * turn / 6.0f);
+    const float vx = status_.setpoint.vx_mps;
+    status_.setpoint.vx_mps = c * vx - s * status_.setpoint.vy_mps;
+    status_.setpoint.vy_mps = s * vx + c * status_.setpoint.vy_mps;
     // Limit the linear change as a vector so the direction of travel is kept.
     const float dx = status_.target.vx_mps - status_.setpoint.vx_mps;
     const float dy = status_.target.vy_mps - status_.setpoint.vy_mps;

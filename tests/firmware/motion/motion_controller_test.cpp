@@ -44,6 +44,34 @@ TEST(MotionController, ClosedLoopTracksTheSetpoint) {
     DOUBLES_EQUAL(2.0, m.omega_radps, 0.05);
 }
 
+// The host asks for 1 m/s over the floor along x while the robot spins at 6 rad/s: every
+// 16 ms it writes that velocity in the body's frame at the middle of the coming period.
+// The body's motion over the floor, from its measured wheels, must keep that direction.
+TEST(MotionController, DrivingWhileSpinningKeepsTheDirectionOverTheFloor) {
+    const double omega = 6.0;
+    const double period_s = 0.016;
+    double heading = 0.0;
+    double sum_x = 0.0, sum_y = 0.0;
+    for (int ms = 0; ms < 1500; ++ms) {
+        if (ms % 16 == 0) {
+            const double mid = heading + 0.5 * omega * period_s;
+            motion.set_target(
+                {static_cast<float>(std::cos(mid)), static_cast<float>(-std::sin(mid)), static_cast<float>(omega)});
+        }
+        run_ms(1);
+        const auto m = motion.status().measured;
+        heading += m.omega_radps * 0.001;
+        if (ms >= 1000) {
+            sum_x += std::cos(heading) * m.vx_mps - std::sin(heading) * m.vy_mps;
+            sum_y += std::sin(heading) * m.vx_mps + std::cos(heading) * m.vy_mps;
+        }
+    }
+    // 1.11 rad before the setpoint turned with the body; what is left (0.13) is the wheel
+    // loops' lag, turned by the spin.
+    DOUBLES_EQUAL(0.0, std::atan2(sum_y, sum_x), 0.15);
+    DOUBLES_EQUAL(1.0, std::hypot(sum_x, sum_y) / 500.0, 0.1);
+}
+
 TEST(MotionController, SaturationScalesTheWholeCommandAndKeepsDirection) {
     motion.set_target({4.0f, 4.0f, 0.0f});  // far beyond what the motors can do
     run_ms(3000);
