@@ -142,7 +142,7 @@ std::size_t Match::captures_in_flight() const {
 
 void Match::place(const Placement& p) {
     if (!p.robot_team) {
-        world_->physics().place_ball({p.pos_m.x(), p.pos_m.y(), 0.0}, {0.0, 0.0, 0.0});
+        world_->teleport_ball({p.pos_m.x(), p.pos_m.y(), 0.0}, {0.0, 0.0, 0.0});
         return;
     }
     const double theta = p.theta_rad.value_or(world_->robot_state(*p.robot_team, p.robot_id).theta_rad);
@@ -281,6 +281,7 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
             const Eigen::Vector2d from = world_->robot_state(k.team, k.robot_id).pos_m;
             stats_->on_kick(k, from, gc_->attack_sign(k.team));
         }
+        if (world_->take_ball_teleported()) gc_->ball_placed_by_operator(ball.pos_m.head<2>());
         const bool sides = gc_->blue_on_positive_half();
         gc_->update(now, ball, robots, kicks);
         // Half time: the teams change ends, carried over as people do at half time.

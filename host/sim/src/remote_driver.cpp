@@ -102,7 +102,7 @@ void RemoteDriver::teleport_ball(const BallTeleport& t) {
                               t.z_m.value_or(now.pos_m.z()));
     const Eigen::Vector3d vel(t.vx_mps.value_or(now.vel_mps.x()), t.vy_mps.value_or(now.vel_mps.y()),
                               t.vz_mps.value_or(now.vel_mps.z()));
-    world_.physics().place_ball(pos, vel, t.roll);
+    world_.teleport_ball(pos, vel, t.roll);
     ++stats_.teleports;
 }
 

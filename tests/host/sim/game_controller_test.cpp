@@ -161,6 +161,32 @@ TEST(GameController, ABallShotAwayInStopIsPutBackAndLiesThereBeforeTheFreeKick) 
     LONGS_EQUAL(4, put_backs);  // the controller's own placement in STOP, and three put-backs
 }
 
+// The view's drag, a grSim replacement: the operator is the referee, and the free kick is
+// taken where the operator put the ball, not put back on the controller's spot.
+TEST(GameController, ABallPutByTheOperatorInStopIsWhereTheFreeKickIsTaken) {
+    Field f;
+    f.into_play();
+    f.ball.pos_m = {1.0, 3.05, 0.0215};  // out: yellow's free kick at (1, 2.8)
+    f.advance(0.01);
+    f.advance(2.0);
+    DOUBLES_EQUAL(2.8, f.ball.pos_m.y(), 1e-9);
+    f.ball.pos_m = {-1.0, 1.0, 0.0215};
+    f.gc.ball_placed_by_operator({-1.0, 1.0});
+    f.advance(1.1);
+    CHECK(f.gc.state().command == Command::DirectFreeYellow);
+    DOUBLES_EQUAL(-1.0, f.ball.pos_m.x(), 1e-9);
+    DOUBLES_EQUAL(1.0, f.ball.pos_m.y(), 1e-9);
+    CHECK_FALSE(f.gc.running());  // not in play: it lies where the kick is to be taken
+    // The next stoppage has its own spot again: a ball moved off it is put back.
+    f.ball.pos_m = {1.0, 3.05, 0.0215};
+    f.advance(0.01);
+    f.advance(2.0);
+    f.ball.pos_m = {-1.0, 1.0, 0.0215};
+    f.advance(1.1);
+    CHECK(f.gc.state().command == Command::Stop);
+    DOUBLES_EQUAL(2.8, f.ball.pos_m.y(), 1e-9);
+}
+
 TEST(GameController, ABallOverTheCrossbarHeightIsNoGoalButAGoalLineOut) {
     Field f;
     f.into_play();

@@ -102,6 +102,9 @@ class GameController {
     // Every millisecond, with the true state after the physics step.
     void update(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots,
                 const std::vector<KickRecord>& kicks);
+    // An operator put the ball at `pos_m` by hand: a kickoff or free kick still to come is
+    // taken from there, not put back on its spot.
+    void ball_placed_by_operator(const Eigen::Vector2d& pos_m) { operator_spot_ = pos_m; }
     // Where the simulator must put the ball (at rest), once.
     [[nodiscard]] std::optional<Eigen::Vector2d> take_ball_placement();
     // A message now and then, and at once after a change.
@@ -159,7 +162,8 @@ class GameController {
     std::int64_t stoppage_ns_ = 0;  // when play last stopped
     std::int64_t placed_ns_ = 0;    // ... or the ball was last placed (distances count from then)
     static constexpr int kMaxPutBacks = 3;
-    int put_backs_ = 0;  // for the command now due
+    int put_backs_ = 0;                             // for the command now due
+    std::optional<Eigen::Vector2d> operator_spot_;  // the ball put by hand for the set play to come
     Pending pending_ = Pending::Stop;
     std::int64_t pending_at_ns_ = 0;
     TeamColor pending_team_ = TeamColor::Blue;

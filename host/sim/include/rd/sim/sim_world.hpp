@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "rd/sim/physics.hpp"
@@ -67,6 +68,14 @@ class SimWorld {
     }
     // Cuts robot `id`'s radio link (its modem out of range) or restores it.
     void set_link_cut(TeamColor team, std::size_t id, bool cut);
+    // The ball put somewhere by an operator (the view, a grSim replacement, a simulation
+    // protocol teleport), not by the game: the game controller takes where it lies as the
+    // spot of the set play to come, as a referee would, instead of putting it back.
+    void teleport_ball(const Eigen::Vector3d& pos_m, const Eigen::Vector3d& vel_mps, bool rolling = false) {
+        physics_.place_ball(pos_m, vel_mps, rolling);
+        teleported_ball_ = true;
+    }
+    [[nodiscard]] bool take_ball_teleported() { return std::exchange(teleported_ball_, false); }
     [[nodiscard]] Physics& physics() { return physics_; }
     [[nodiscard]] const Physics& physics() const { return physics_; }
     // The kicks with a ball since the last call, into `out` (what it held is dropped).
@@ -93,6 +102,7 @@ class SimWorld {
     std::vector<Eigen::Vector2d> heading_;  // (cos, sin) of each body's heading, from sense() for act()
     std::vector<double> heading_theta_;     // the heading they are of
     std::vector<KickRecord> kicks_;
+    bool teleported_ball_ = false;
     std::int64_t now_ns_ = 0;
 };
 
