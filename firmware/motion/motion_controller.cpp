@@ -84,8 +84,10 @@ void MotionController::limit_acceleration(float dt_s) {
     // Limit the linear change as a vector so the direction of travel is kept.
     const float dx = status_.target.vx_mps - status_.setpoint.vx_mps;
     const float dy = status_.target.vy_mps - status_.setpoint.vy_mps;
-    const float norm = std::sqrt(dx * dx + dy * dy);
-    const float scale = norm > linear ? linear / norm : 1.0f;
+    // The square root (newlib's, in software: about 300 cycles) only when the limit bites:
+    // a turning robot's setpoint moves a little every tick.
+    const float norm2 = dx * dx + dy * dy;
+    const float scale = norm2 > linear * linear ? linear / std::sqrt(norm2) : 1.0f;
     status_.setpoint.vx_mps += dx * scale;
     status_.setpoint.vy_mps += dy * scale;
     status_.setpoint.omega_radps = approach(status_.setpoint.omega_radps, status_.target.omega_radps, angular);
