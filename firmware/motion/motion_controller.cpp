@@ -74,7 +74,7 @@ void MotionController::limit_acceleration(float dt_s) {
     // The setpoint is a velocity over the floor written in the body's frame: as the body
     // turns, the same motion over the floor reads turned back by as much. Without this a
     // robot driving while it spins fast asks its wheels for more than the acceleration
-    // limit gives, and its path curls (90 degrees off at 6 rad/s and 1 m/s).
+    // limit gives, and its path curls (1.1 rad off at 6 rad/s and 1 m/s).
     const float turn = -status_.setpoint.omega_radps * dt_s;  // small: at most 0.1 rad a tick
     const float c = 1.0f - 0.5f * turn * turn;
     const float s = turn * (1.0f - turn * turn / 6.0f);

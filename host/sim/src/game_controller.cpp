@@ -85,7 +85,7 @@ void GameController::command(Command c, std::int64_t now_ns) {
 
 // The event by value: it may be the foul just recorded (a reference into the list).
 void GameController::stop_play(std::int64_t now_ns, referee::GameEvent event, bool record) {
-    operator_spot_.reset();  // a ball put by hand in play is no spot for this stoppage
+    placed_m_.reset();  // a ball put by hand in play is no spot for this stoppage
     running_ = false;
     kick_pending_ = false;
     if (record && msg_.game_events.size() < referee::kMaxGameEvents) msg_.game_events.push_back(event);
@@ -162,7 +162,7 @@ void GameController::check_placement(std::int64_t now_ns, const BallState& ball,
         placing_.reset();
         stop_play(now_ns, e);
         placed_ns_ = now_ns;
-        placed_by_team_m_ = b;
+        placed_m_ = b;
         pending_ = Pending::FreeKick;
         pending_at_ns_ = now_ns + ns(config_.placement_settle_s);
         return;
@@ -344,7 +344,7 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
         kick_pending_ = false;
         place_later_.reset();
         placing_.reset();
-        placed_by_team_m_.reset();
+        placed_m_.reset();
         if (msg_.stage == Stage::NormalFirstHalf) {
             msg_.stage = Stage::NormalHalfTime;
             pending_ = Pending::SecondHalf;
@@ -376,7 +376,7 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             pending_at_ns_ = now_ns + ns(config_.prepare_s);
             break;
         case Pending::Start: {
-            const Eigen::Vector2d spot = operator_spot_.value_or(Eigen::Vector2d(0.0, 0.0));
+            const Eigen::Vector2d spot = placed_m_.value_or(Eigen::Vector2d(0.0, 0.0));
             if (put_back_first(now_ns, ball, spot, Pending::Start)) break;
             if (msg_.stage == Stage::NormalFirstHalfPre || msg_.stage == Stage::NormalSecondHalfPre) {
                 msg_.stage = msg_.stage == Stage::NormalFirstHalfPre ? Stage::NormalFirstHalf : Stage::NormalSecondHalf;
@@ -387,7 +387,7 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             kick_pending_ = true;
             kicker_ = pending_team_;
             kick_spot_m = spot;
-            operator_spot_.reset();
+            placed_m_.reset();
             kick_allowed_ns_ = now_ns;
             break;
         }
@@ -398,16 +398,15 @@ void GameController::advance_schedule(std::int64_t now_ns, const BallState& ball
             std::fill(interfering_since_ns_.begin(), interfering_since_ns_.end(), -1);
             break;
         case Pending::FreeKick: {
-            const Eigen::Vector2d spot = operator_spot_.value_or(
-                placed_by_team_m_.value_or(msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0))));
+            const Eigen::Vector2d spot =
+                placed_m_.value_or(msg_.designated_position_m.value_or(Eigen::Vector2d(0.0, 0.0)));
             if (put_back_first(now_ns, ball, spot, Pending::FreeKick)) break;
             msg_.next_command.reset();
             command(for_team(pending_team_, Command::DirectFreeYellow, Command::DirectFreeBlue), now_ns);
             kick_pending_ = true;
             kicker_ = pending_team_;
             kick_spot_m = spot;
-            placed_by_team_m_.reset();
-            operator_spot_.reset();
+            placed_m_.reset();
             kick_allowed_ns_ = now_ns;
             break;
         }

@@ -104,7 +104,7 @@ class GameController {
                 const std::vector<KickRecord>& kicks);
     // An operator put the ball at `pos_m` by hand: a kickoff or free kick still to come is
     // taken from there, not put back on its spot.
-    void ball_placed_by_operator(const Eigen::Vector2d& pos_m) { operator_spot_ = pos_m; }
+    void ball_placed_by_operator(const Eigen::Vector2d& pos_m) { placed_m_ = pos_m; }
     // Where the simulator must put the ball (at rest), once.
     [[nodiscard]] std::optional<Eigen::Vector2d> take_ball_placement();
     // A message now and then, and at once after a change.
@@ -162,8 +162,7 @@ class GameController {
     std::int64_t stoppage_ns_ = 0;  // when play last stopped
     std::int64_t placed_ns_ = 0;    // ... or the ball was last placed (distances count from then)
     static constexpr int kMaxPutBacks = 3;
-    int put_backs_ = 0;                             // for the command now due
-    std::optional<Eigen::Vector2d> operator_spot_;  // the ball put by hand for the set play to come
+    int put_backs_ = 0;  // for the command now due
     Pending pending_ = Pending::Stop;
     std::int64_t pending_at_ns_ = 0;
     TeamColor pending_team_ = TeamColor::Blue;
@@ -173,7 +172,9 @@ class GameController {
     std::optional<Eigen::Vector2d> placement_;
     std::optional<std::pair<std::int64_t, Eigen::Vector2d>> place_later_;
     std::optional<Placing> placing_;
-    std::optional<Eigen::Vector2d> placed_by_team_m_;  // where a team left the ball: the kick counts from there
+    // Where a placing team or an operator's hand left the ball for the coming kick: the kick
+    // counts from there.
+    std::optional<Eigen::Vector2d> placed_m_;
     bool next_placement_second_try_ = false;
     std::vector<std::int64_t> interfering_since_ns_;  // per robot: in the corridor since, or -1
     std::optional<Touch> last_touch_;
