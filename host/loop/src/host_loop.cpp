@@ -40,6 +40,13 @@ std::size_t first_difference(std::span<const std::uint8_t> a, std::span<const st
     return static_cast<std::size_t>(ia - a.begin());
 }
 
+// A packet that came in with the held tick's: it goes in before the decision.
+bool joins_arrival(const Packet& packet, std::int64_t arrival_ns) {
+    const bool frame_input = packet.kind == PacketKind::Vision || packet.kind == PacketKind::VisionLegacy ||
+                             packet.kind == PacketKind::Referee;
+    return frame_input && packet.receive_ns == arrival_ns;
+}
+
 }  // namespace
 
 HostLoop::HostLoop(const LoopParts& parts, const LoopConfig& config, LoopHooks hooks)
@@ -54,6 +61,14 @@ Result<Ok, LoopError> HostLoop::record(std::int64_t ns, log::MessageType type, s
 
 Result<Ok, LoopError> HostLoop::step(const Packet& packet) {
     ++stats_.packets[static_cast<std::size_t>(packet.kind)];
+    if (held_tick_ns_ && !joins_arrival(packet, *held_tick_ns_))
+        if (auto r = flush(); !r) return r;
+    if (auto r = take(packet); !r) return r;
+    if (held_tick_ns_ && packet.arrival == Arrival::Last) return flush();
+    return Ok{};
+}
+
+Result<Ok, LoopError> HostLoop::take(const Packet& packet) {
     if (packet.kind == PacketKind::RecordedBatch) {
         on_recorded(packet);
         return Ok{};
@@ -79,7 +94,18 @@ Result<Ok, LoopError> HostLoop::step(const Packet& packet) {
     return Ok{};
 }
 
-void HostLoop::finish() { resolve_pending(); }
+Result<Ok, LoopError> HostLoop::flush() {
+    if (!held_tick_ns_) return Ok{};
+    held_tick_ns_.reset();
+    const auto snapshot = parts_.pipeline.snapshot();
+    return tick(*snapshot);
+}
+
+Result<Ok, LoopError> HostLoop::finish() {
+    auto r = flush();
+    resolve_pending();
+    return r;
+}
 
 Result<Ok, LoopError> HostLoop::on_vision(const Packet& packet) {
     const auto type =
@@ -88,16 +114,17 @@ Result<Ok, LoopError> HostLoop::on_vision(const Packet& packet) {
     const auto format = packet.kind == PacketKind::VisionLegacy ? vision::Format::Legacy2010 : vision::Format::Current;
     if (!parts_.pipeline.take_vision(packet.receive_ns, packet.bytes, format)) return Ok{};
     ++stats_.snapshots;
+    // Held for the rest of its arrival (step() makes it), once per period.
+    if (!held_tick_ns_ && parts_.controller != nullptr && tick_due(packet.receive_ns))
+        held_tick_ns_ = packet.receive_ns;
     // The snapshot is built only for someone who reads it: with several cameras' packets
     // a frame and nobody watching, the tick's alone.
-    const bool due = parts_.controller != nullptr && tick_due(packet.receive_ns);
-    if (!due && !config_.digest_snapshots && parts_.store == nullptr && !hooks_.on_snapshot) return Ok{};
+    if (!config_.digest_snapshots && parts_.store == nullptr && !hooks_.on_snapshot) return Ok{};
     const auto snapshot = parts_.pipeline.snapshot();
     if (config_.digest_snapshots) stats_.snapshot_digest = world::digest(*snapshot, stats_.snapshot_digest);
     if (parts_.store != nullptr) parts_.store->publish(snapshot);
     if (hooks_.on_snapshot) hooks_.on_snapshot(*snapshot);
-    if (!due) return Ok{};
-    return tick(*snapshot);
+    return Ok{};
 }
 
 bool HostLoop::tick_due(std::int64_t receive_ns) {

@@ -84,6 +84,7 @@ Result<SourceStatus, SourceError> LogSource::next(Packet& out, int /*wait_ms: a 
         out.receive_ns = r.receive_ns;
         out.kind = c.packet;
         out.bytes.swap(r.payload);
+        out.arrival = Arrival::Unknown;  // the next record tells
         return SourceStatus::Packet;
     }
     ended_ = true;

@@ -57,7 +57,8 @@ Result<SourceStatus, SourceError> MultiSource::next(Packet& out, int wait_ms) {
                 ended_[i] = true;
                 ++ended;
             } else if (r.value() == SourceStatus::Packet) {
-                turn_ = i + 1;
+                // The rest of an arrival first, from the same source.
+                turn_ = out.arrival == Arrival::More ? i : i + 1;
                 return r;
             }
         }

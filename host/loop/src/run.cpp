@@ -16,14 +16,20 @@ Result<Ok, RunError> run(PacketSource& source, HostLoop& loop, const RunOptions&
             break;
         }
         if (next.value() == SourceStatus::End) break;
-        if (next.value() == SourceStatus::Idle) continue;
+        if (next.value() == SourceStatus::Idle) {
+            if (auto r = loop.flush(); !r) {  // a held tick's arrival is all in
+                outcome = fail(RunError::Record, r.message());
+                break;
+            }
+            continue;
+        }
         if (options.before_step) options.before_step(packet);
         if (auto r = loop.step(packet); !r) {
             outcome = fail(RunError::Record, r.message());
             break;
         }
     }
-    loop.finish();
+    if (auto r = loop.finish(); !r && outcome) outcome = fail(RunError::Record, r.message());
     return outcome;
 }
 

@@ -11,18 +11,19 @@ Result<SourceStatus, SourceError> UdpSource::take(vision::UdpReceiver& rx, Packe
     out.receive_ns = clock_.now_ns();
     out.kind = kind;
     out.bytes.assign(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(*got.value()));
+    out.arrival = Arrival::Last;
     return SourceStatus::Packet;
 }
 
 Result<SourceStatus, SourceError> UdpSource::next(Packet& out, int wait_ms) {
     for (int attempt = 0; attempt < 2; ++attempt) {
+        // The rest of what one read of the vision socket gave comes first: one arrival.
+        if (vision_ahead_.count > 0)
+            return take_ahead(vision_, vision_ahead_, ReadAhead::kSlots, PacketKind::Vision, out);
         referee_first_ = !referee_first_;
-        vision::UdpReceiver& a = referee_first_ ? referee_ : vision_;
-        vision::UdpReceiver& b = referee_first_ ? vision_ : referee_;
-        const PacketKind ka = referee_first_ ? PacketKind::Referee : PacketKind::Vision;
-        const PacketKind kb = referee_first_ ? PacketKind::Vision : PacketKind::Referee;
-        for (const auto& [rx, kind] : {std::pair{&a, ka}, std::pair{&b, kb}}) {
-            auto r = take(*rx, kind, out);
+        for (const bool referee : {referee_first_, !referee_first_}) {
+            auto r = referee ? take(referee_, PacketKind::Referee, out)
+                             : take_ahead(vision_, vision_ahead_, ReadAhead::kSlots, PacketKind::Vision, out);
             if (!r || r.value() == SourceStatus::Packet) return r;
         }
         if (attempt == 1 || wait_ms <= 0) break;
@@ -43,14 +44,16 @@ Result<SourceStatus, SourceError> UdpSource::take_ahead(vision::UdpReceiver& rx,
         if (!got) return fail(SourceError::Receive, got.message());
         ahead.head = 0;
         ahead.count = got.value();
+        ahead.read_ns = clock_.now_ns();
         if (ahead.count == 0) return SourceStatus::Idle;
     }
     const auto& slot = ahead.slots[ahead.head];
-    out.receive_ns = clock_.now_ns();
+    out.receive_ns = ahead.read_ns;
     out.kind = kind;
     out.bytes.assign(slot.begin(), slot.begin() + static_cast<std::ptrdiff_t>(ahead.sizes[ahead.head]));
     ++ahead.head;
     --ahead.count;
+    out.arrival = ahead.count > 0 ? Arrival::More : Arrival::Last;
     return SourceStatus::Packet;
 }
 
@@ -68,7 +71,11 @@ Result<SourceStatus, SourceError> UdpSource::next_waiting(Packet& out, Waiting& 
         const std::array<const vision::UdpReceiver*, 1> socket{&rx};
         if (vision::UdpReceiver::wait_any(socket, wait_ms)) r = take_ahead(rx, ahead, left, kind, out);
     }
-    if (r && r.value() == SourceStatus::Packet) --left;
+    if (r && r.value() == SourceStatus::Packet) {
+        --left;
+        // All the sender said it sent is one arrival, on both sockets.
+        out.arrival = waiting.vision + waiting.referee > 0 ? Arrival::More : Arrival::Last;
+    }
     return r;
 }
 

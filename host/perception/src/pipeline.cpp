@@ -26,7 +26,6 @@ std::shared_ptr<const world::Snapshot> Pipeline::on_vision(std::int64_t receive_
 }
 
 bool Pipeline::take_vision(std::int64_t receive_ns, std::span<const std::uint8_t> bytes, vision::Format format) {
-    taken_.reset();
     auto packet = vision::decode_vision(bytes, &stats_.vision.dropped, format);
     if (!packet) {
         stats_.vision.count(packet.error());
@@ -72,14 +71,11 @@ std::shared_ptr<const world::Snapshot> Pipeline::snapshot() {
     in.simulator = simulator_;
     in.flipped_markings = flipped_markings_;
     in.detection = &frame;
-    auto out = std::make_shared<const world::Snapshot>(world::build_snapshot(in));
-    taken_.reset();
-    return out;
+    return std::make_shared<const world::Snapshot>(world::build_snapshot(in));
 }
 
 void Pipeline::on_referee(std::int64_t /*receive_ns: the message carries its own time*/,
                           std::span<const std::uint8_t> bytes) {
-    taken_.reset();  // its snapshot is gone with the next input
     auto message = referee::decode_referee(bytes);
     if (!message) {
         ++stats_.referee_refused;
@@ -102,7 +98,6 @@ void Pipeline::on_geometry(const vision::VisionPacket& packet) {
 }
 
 void Pipeline::on_commands(std::int64_t sent_ns, const codec::CommandFrame& sent) {
-    taken_.reset();  // its snapshot is gone with the next input
     // Without a vision frame there is no clock to put the commands on, and nothing to predict.
     if (!vision_minus_host_s_) {
         stats_.commands_refused += sent.robot_count;
@@ -116,7 +111,6 @@ void Pipeline::on_commands(std::int64_t sent_ns, const codec::CommandFrame& sent
 }
 
 void Pipeline::set_our_color(vision::TeamColor color) {
-    taken_.reset();  // its snapshot is gone with the next input
     if (color == config_.our_color) return;
     config_.our_color = color;
     // The commands sent were for the other colour's robots: they must not move these.
@@ -124,7 +118,6 @@ void Pipeline::set_our_color(vision::TeamColor color) {
 }
 
 void Pipeline::on_telemetry(std::int64_t receive_ns, const codec::Telemetry& telemetry) {
-    taken_.reset();  // its snapshot is gone with the next input
     if (telemetry.robot_id >= telemetry_.size()) {
         ++stats_.telemetry_refused;
         return;

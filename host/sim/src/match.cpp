@@ -344,7 +344,8 @@ Result<MatchResult, MatchError> Match::run(const std::function<void(const Progre
     }
     control_ = nullptr;
     for (auto& team : teams_)
-        if (team) team->finish();
+        if (team)
+            if (auto r = team->finish(); !r) return fail(MatchError::Run, r.message());
     MatchResult out;
     for (const TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
         out.teams[at(team)] = stats_->result(team, *gc_);

@@ -71,6 +71,11 @@ Result<Ok, TeamError> TeamHost::receive(loop::UdpSource::Waiting sent) {
     return Ok{};
 }
 
+Result<Ok, TeamError> TeamHost::finish() {
+    if (auto s = loop_->finish(); !s) return fail(TeamError::Record, "recording: " + s.message());
+    return Ok{};
+}
+
 Result<Ok, TeamError> TeamHost::poll_radio(std::int64_t now_ns) {
     port_->pump();
     events_.clear();
@@ -79,6 +84,7 @@ Result<Ok, TeamError> TeamHost::poll_radio(std::int64_t now_ns) {
         packet_.receive_ns = clock_->now_ns();
         packet_.kind = loop::PacketKind::Telemetry;
         packet_.bytes = f.bytes;
+        packet_.arrival = loop::Arrival::Last;
         if (auto s = loop_->step(packet_); !s) return fail(TeamError::Record, "recording: " + s.message());
     }
     return Ok{};

@@ -87,7 +87,7 @@ TEST(HostLoop, FourCamerasGiveOneCommandFramePerPeriod) {
         loop::InProcessSink sink(10000);
         loop::HostLoop host_loop({pipeline, clock, &controller, &sink}, config_with(period));
         for (const auto& p : packets) CHECK(host_loop.step(p).ok());
-        host_loop.finish();
+        CHECK(host_loop.finish().ok());
         const auto& st = host_loop.stats();
         CHECK(st.snapshots > 400);  // about 4 x 60 per second, some dropped
         if (period > 0.0) {
@@ -98,6 +98,86 @@ TEST(HostLoop, FourCamerasGiveOneCommandFramePerPeriod) {
         LONGS_EQUAL(st.ticks, static_cast<std::uint64_t>(controller.ticks));
         LONGS_EQUAL(st.ticks, sink.sent());
     }
+}
+
+namespace {
+
+// What each tick saw: the snapshot's sequence, and how many detection frames were taken.
+class Seeing final : public soccer::Controller {
+   public:
+    explicit Seeing(const perception::Pipeline& pipeline) : pipeline_(pipeline) {}
+    soccer::Decision tick(const world::Snapshot& s) override {
+        seen.push_back({s.sequence, pipeline_.stats().snapshots});
+        return {{drive(1, 1.0f)}, {}};
+    }
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> seen;
+
+   private:
+    const perception::Pipeline& pipeline_;
+};
+
+// match_packets' frames (four cameras', a referee message now and then, within 5 ms) as
+// arrivals: each frame's packets at its first one's time.
+std::vector<loop::Packet> frames_as_arrivals(std::vector<loop::Packet> packets, loop::Arrival within) {
+    constexpr std::int64_t kFrameSpreadNs = 5'000'000;
+    const loop::Arrival last = within == loop::Arrival::More ? loop::Arrival::Last : within;
+    std::size_t first = 0;
+    for (std::size_t k = 0; k < packets.size(); ++k) {
+        if (packets[k].receive_ns - packets[first].receive_ns > kFrameSpreadNs) first = k;
+        packets[k].receive_ns = packets[first].receive_ns;
+        const bool ends =
+            k + 1 == packets.size() || packets[k + 1].receive_ns - packets[first].receive_ns > kFrameSpreadNs;
+        packets[k].arrival = ends ? last : within;
+    }
+    return packets;
+}
+
+}  // namespace
+
+TEST(HostLoop, ATickWaitsForTheRestOfItsArrival) {
+    const auto packets = frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::More);
+    loop::ManualClock clock;
+    perception::Pipeline pipeline(testkit::pipeline_config());
+    Seeing controller(pipeline);
+    loop::HostLoop host_loop({pipeline, clock, &controller}, config_with(1.0 / 60.0));
+    for (std::size_t i = 0; i < packets.size(); ++i) {
+        const std::size_t ticks = controller.seen.size();
+        CHECK(host_loop.step(packets[i]).ok());
+        // Only the arrival's last packet makes the tick, and nothing is held after it.
+        if (packets[i].arrival == loop::Arrival::More) UNSIGNED_LONGS_EQUAL(ticks, controller.seen.size());
+        CHECK_FALSE(packets[i].arrival == loop::Arrival::Last && host_loop.holds_tick());
+    }
+    CHECK(controller.seen.size() >= 55);
+    // Each tick saw every frame taken so far: its snapshot is the latest detection's.
+    for (const auto& [sequence, taken] : controller.seen) UNSIGNED_LONGS_EQUAL(taken - 1, sequence);
+}
+
+TEST(HostLoop, ALogsTickIsMadeWhenTheNextRecordIsNotOfItsArrival) {
+    // Recorded packets (Arrival::Unknown) with the batches a live run recorded after its
+    // ticks: a tick is made before the next record that is not of its arrival.
+    auto packets = frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::Unknown);
+    loop::ManualClock clock;
+    perception::Pipeline pipeline(testkit::pipeline_config());
+    Seeing controller(pipeline);
+    loop::HostLoop host_loop({pipeline, clock, &controller}, config_with(1.0 / 60.0));
+    for (std::size_t i = 0; i < packets.size(); ++i) {
+        const std::size_t ticks = controller.seen.size();
+        CHECK(host_loop.step(packets[i]).ok());
+        // Ticks come only with a record that starts the next arrival.
+        if (i > 0 && packets[i].receive_ns == packets[i - 1].receive_ns)
+            UNSIGNED_LONGS_EQUAL(ticks, controller.seen.size());
+    }
+    CHECK(host_loop.finish().ok());
+    CHECK_FALSE(host_loop.holds_tick());
+    CHECK(controller.seen.size() >= 55);
+    for (const auto& [sequence, taken] : controller.seen) UNSIGNED_LONGS_EQUAL(taken - 1, sequence);
+    // The same ticks as a live run told where its arrivals end.
+    const auto live_packets = frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::More);
+    perception::Pipeline live_pipeline(testkit::pipeline_config());
+    Seeing live(live_pipeline);
+    loop::HostLoop live_loop({live_pipeline, clock, &live}, config_with(1.0 / 60.0));
+    for (const auto& p : live_packets) CHECK(live_loop.step(p).ok());
+    CHECK(live.seen == controller.seen);
 }
 
 TEST(HostLoop, SnapshotDigestChainsEverySnapshotUnlessSpared) {
@@ -386,14 +466,29 @@ TEST(Pipeline, TakingAPacketThenItsSnapshotGivesOnVisionsSnapshot) {
         }
     }
     UNSIGNED_LONGS_EQUAL(whole.stats().snapshots, steps.stats().snapshots);
-    // Asked for after another input: gone (it would mix two moments).
-    CHECK(steps.take_vision(packets[0].receive_ns, packets[0].bytes));
-    steps.on_commands(packets[0].receive_ns, batch);
-    CHECK(steps.snapshot() == nullptr);
-    // A packet without a detection frame gives none.
+    // Asked for after other input (a held tick after the rest of its arrival): the latest
+    // frame's snapshot, with that input in it.
+    const auto latest = steps.snapshot();
+    CHECK(latest != nullptr && latest->telemetry.empty());
+    codec::Telemetry t;
+    t.team_id = testkit::kTeamId;
+    t.robot_id = 4;
+    steps.on_telemetry(packets.back().receive_ns, t);
+    const auto after = steps.snapshot();
+    CHECK(after != nullptr);
+    UNSIGNED_LONGS_EQUAL(latest->sequence, after->sequence);
+    LONGS_EQUAL(1, after->telemetry.size());
+    UNSIGNED_LONGS_EQUAL(4, after->telemetry[0].id);
+    // A packet without a detection frame takes none: the latest stays.
     const std::vector<std::uint8_t> junk{0xff, 0x01, 0x02};
     CHECK_FALSE(steps.take_vision(packets[0].receive_ns, junk));
-    CHECK(steps.snapshot() == nullptr);
+    const auto still = steps.snapshot();
+    CHECK(still != nullptr);
+    UNSIGNED_LONGS_EQUAL(latest->sequence, still->sequence);
+    // Before any detection frame there is none.
+    perception::Pipeline fresh(testkit::pipeline_config());
+    CHECK_FALSE(fresh.take_vision(packets[0].receive_ns, junk));
+    CHECK(fresh.snapshot() == nullptr);
 }
 
 TEST(Pipeline, SnapshotIsPredictedWithOurCommands) {

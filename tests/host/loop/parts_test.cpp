@@ -130,6 +130,39 @@ TEST(Sources, UdpSourceTakingWhatIsKnownToWaitGivesNextsOrderWithoutAskingEmptyS
     CHECK(b.kind == loop::PacketKind::Referee);
 }
 
+TEST(Sources, UdpDatagramsOneReadFindsAreOneArrivalWithOneReceiveTime) {
+    loop::ManualClock clock;
+    UdpPair live, sim;
+    loop::UdpSource asked(live.vision, live.referee, clock);
+    loop::UdpSource told(sim.vision, sim.referee, clock);
+    live.send(4, 1);
+    sim.send(4, 1);
+    loop::Packet p;
+    // Live: the referee's datagram alone; the four cameras' in one read, the same time for
+    // all though the clock goes on, the last one saying the arrival is over.
+    std::vector<std::pair<loop::PacketKind, loop::Arrival>> got;
+    std::vector<std::int64_t> vision_ns;
+    for (int i = 0; i < 5; ++i) {
+        clock.set(1000 + i);
+        CHECK(asked.next(p, 1000).value() == loop::SourceStatus::Packet);
+        got.emplace_back(p.kind, p.arrival);
+        if (p.kind == loop::PacketKind::Vision) vision_ns.push_back(p.receive_ns);
+    }
+    const std::vector<std::pair<loop::PacketKind, loop::Arrival>> want{{loop::PacketKind::Referee, loop::Arrival::Last},
+                                                                       {loop::PacketKind::Vision, loop::Arrival::More},
+                                                                       {loop::PacketKind::Vision, loop::Arrival::More},
+                                                                       {loop::PacketKind::Vision, loop::Arrival::More},
+                                                                       {loop::PacketKind::Vision, loop::Arrival::Last}};
+    CHECK(got == want);
+    CHECK(vision_ns == std::vector<std::int64_t>(4, 1001));
+    // The simulator's: all it said it sent, both sockets, is one arrival.
+    loop::UdpSource::Waiting waiting{4, 1};
+    for (int i = 0; i < 5; ++i) {
+        CHECK(told.next_waiting(p, waiting, 1000).value() == loop::SourceStatus::Packet);
+        CHECK(p.arrival == (i < 4 ? loop::Arrival::More : loop::Arrival::Last));
+    }
+}
+
 TEST(Sources, LogSourceGivesOurRecordsAndSkipsOthersAndDrivesTheClock) {
     const std::string path = testkit::temp_path("_kinds.log");
     {
@@ -159,6 +192,7 @@ TEST(Sources, LogSourceGivesOurRecordsAndSkipsOthersAndDrivesTheClock) {
         LONGS_EQUAL(ns, p.receive_ns);
         LONGS_EQUAL(ns, clock.now_ns());
         CHECK(p.kind == kind);
+        CHECK(p.arrival == loop::Arrival::Unknown);  // the next record tells
         LONGS_EQUAL(1, p.bytes.size());
     }
     CHECK(source.next(p, 0).value() == loop::SourceStatus::End);

@@ -144,7 +144,7 @@ TEST(LoopRadio, BatchesOutTelemetryIntoTheSnapshots) {
         packet.receive_ns = clock.now_ns();
         CHECK(host.step(packet).ok());
     }
-    host.finish();
+    CHECK(host.finish().ok());
 
     const auto stats = link.stats();
     CHECK(host.stats().ticks >= 80);

@@ -5,12 +5,11 @@
 //                 ^                                        |
 //                 +---- sent commands (latency compensation)
 //
-// One packet at a time (step). A vision packet gives a snapshot; on the tick schedule the
-// controller decides, the decision becomes one broadcast command frame (shared/ codec),
-// the sink sends it, and the frame as the robots decode it goes back to the pipeline with
-// its send time. Telemetry packets go into the snapshots. When recording, every packet
-// and every batch sent is written to the SSL log (our own record types for batches and
-// telemetry), so the run replays exactly.
+// One packet at a time (step). A vision packet gives a snapshot; on the tick schedule, once
+// the packets that arrived with it are in too (Packet::arrival), the controller decides, the decision becomes one
+// broadcast command frame (shared/ codec), the sink sends it, and the frame as the robots decode it goes back to the
+// pipeline with its send time. Telemetry packets go into the snapshots. When recording, every packet and every batch
+// sent is written to the SSL log (our own record types for batches and telemetry), so the run replays exactly.
 //
 // In replay the log's recorded batches come in as packets right after the vision packet
 // they answered. The batch fed back is then the recorded one, at its recorded send time
@@ -37,7 +36,8 @@ namespace rd::loop {
 struct LoopConfig {
     std::uint8_t radio_team_id = 1;  // in every command frame; telemetry of other ids is refused
     // The controller runs on the first snapshot at or after each multiple of this period
-    // (host receive time), so several cameras' packets per frame give one command frame.
+    // (host receive time), after the rest of that packet's arrival, so several cameras'
+    // packets per frame give one command frame.
     // 0: on every snapshot.
     double tick_period_s = 1.0 / 60.0;
     // LoopStats::snapshot_digest, chained over every snapshot (rd perceive and rd replay
@@ -90,8 +90,13 @@ class HostLoop {
     HostLoop(const LoopParts& parts, const LoopConfig& config, LoopHooks hooks = {});
 
     [[nodiscard]] Result<Ok, LoopError> step(const Packet& packet);
-    // Feeds back the last batch; call once when the source has ended.
-    void finish();
+    // Makes a tick that waits for the rest of its arrival (Arrival::Unknown) now: the source
+    // has nothing more for the moment.
+    [[nodiscard]] Result<Ok, LoopError> flush();
+    // Whether a tick waits for the rest of its arrival.
+    [[nodiscard]] bool holds_tick() const { return held_tick_ns_.has_value(); }
+    // Makes a waiting tick and feeds back the last batch; call once when the source has ended.
+    [[nodiscard]] Result<Ok, LoopError> finish();
 
     [[nodiscard]] const LoopStats& stats() const { return stats_; }
     [[nodiscard]] perception::Pipeline& pipeline() { return parts_.pipeline; }
@@ -104,6 +109,7 @@ class HostLoop {
 
     [[nodiscard]] Result<Ok, LoopError> record(std::int64_t ns, log::MessageType type,
                                                std::span<const std::uint8_t> bytes);
+    [[nodiscard]] Result<Ok, LoopError> take(const Packet& packet);
     [[nodiscard]] Result<Ok, LoopError> on_vision(const Packet& packet);
     void on_telemetry(const Packet& packet);
     void on_simulator_feedback(const Packet& packet);
@@ -117,6 +123,7 @@ class HostLoop {
     LoopHooks hooks_;
     LoopStats stats_;
     std::optional<std::int64_t> next_tick_ns_;
+    std::optional<std::int64_t> held_tick_ns_;  // a due tick's arrival, while more of it may come
     std::uint16_t frame_sequence_ = 0;
     std::optional<Pending> pending_;
 };

@@ -23,10 +23,20 @@ enum class PacketKind : std::uint8_t {
 inline constexpr std::size_t kPacketKinds = 7;
 [[nodiscard]] std::string_view name(PacketKind kind);
 
+// Whether other packets came in with this one: a frame's other cameras, read in the same
+// system call and stamped with the same receive time. A tick due on a packet waits for the
+// rest of its arrival, so a decision sees the whole frame, not its first camera.
+enum class Arrival : std::uint8_t {
+    Last,     // nothing more came with it (also what a source says that cannot tell)
+    More,     // the source's next packet is of the same arrival
+    Unknown,  // a log's record: the next one tells (vision or referee, the same receive time)
+};
+
 struct Packet {
     std::int64_t receive_ns = 0;  // host clock
     PacketKind kind = PacketKind::Vision;
     std::vector<std::uint8_t> bytes;
+    Arrival arrival = Arrival::Last;
 };
 
 enum class SourceStatus : std::uint8_t {

@@ -1,6 +1,7 @@
 #pragma once
 // Live input: SSL-Vision and the game controller on their UDP sockets, each datagram
-// stamped with the clock when it is read.
+// stamped with the clock when it is read. The vision datagrams one read finds waiting (a
+// frame's cameras) share that time and are one arrival (Packet::arrival).
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -34,13 +35,14 @@ class UdpSource final : public PacketSource {
     // One datagram from `rx` if it has one now.
     [[nodiscard]] Result<SourceStatus, SourceError> take(vision::UdpReceiver& rx, PacketKind kind, Packet& out);
 
-    // Datagrams read ahead from one socket (next_waiting), oldest first.
+    // Datagrams read ahead from one socket in one call, oldest first.
     struct ReadAhead {
         static constexpr std::size_t kSlots = 8;
         std::vector<std::vector<std::uint8_t>> slots;  // the largest UDP datagram each, once used
         std::array<std::size_t, kSlots> sizes{};
         std::size_t head = 0;
         std::size_t count = 0;
+        std::int64_t read_ns = 0;  // when they were read: one receive time for all
     };
     [[nodiscard]] Result<SourceStatus, SourceError> take_ahead(vision::UdpReceiver& rx, ReadAhead& ahead,
                                                                std::size_t waiting, PacketKind kind, Packet& out);

@@ -51,7 +51,8 @@ class Pipeline {
                                                      vision::Format format = vision::Format::Current);
     // The same in two steps, for a caller that needs few of the snapshots (a loop ticking
     // once per frame of several cameras' packets): take the packet (true: it held a
-    // detection frame), then, before the next input if at all, the snapshot it gives.
+    // detection frame), then, when one is wanted, the snapshot of all taken so far, named
+    // by the latest detection frame (null before the first).
     [[nodiscard]] bool take_vision(std::int64_t receive_ns, std::span<const std::uint8_t> bytes,
                                    vision::Format format = vision::Format::Current);
     [[nodiscard]] std::shared_ptr<const world::Snapshot> snapshot();
@@ -89,7 +90,7 @@ class Pipeline {
     std::array<std::optional<world::TelemetryReport>, tracker::kRobotIds> telemetry_;
     std::array<std::optional<world::SimulatorReportState>, tracker::kRobotIds> simulator_;
     std::uint64_t sequence_ = 0;
-    // The detection frame take_vision() took, for snapshot().
+    // The latest detection frame take_vision() took, for snapshot().
     struct Taken {
         vision::VisionPacket packet;
         std::int64_t receive_ns = 0;

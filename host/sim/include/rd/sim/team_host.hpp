@@ -77,7 +77,7 @@ class TeamHost {
     [[nodiscard]] const radio::RadioStats& radio_stats() const { return radio_->stats(); }
     [[nodiscard]] perception::Pipeline& pipeline() { return *pipeline_; }
     [[nodiscard]] TeamColor color() const { return color_; }
-    void finish() { loop_->finish(); }
+    [[nodiscard]] Result<Ok, TeamError> finish();
 
    private:
     TeamHost(vision::UdpReceiver vision_rx, vision::UdpReceiver referee_rx)
