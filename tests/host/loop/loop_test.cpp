@@ -132,14 +132,20 @@ std::vector<loop::Packet> frames_as_arrivals(std::vector<loop::Packet> packets, 
     return packets;
 }
 
+// A loop ticking at 60 Hz whose controller notes what each tick saw.
+struct SeeingLoop {
+    loop::ManualClock clock;
+    perception::Pipeline pipeline{testkit::pipeline_config()};
+    Seeing controller{pipeline};
+    loop::HostLoop host_loop{{pipeline, clock, &controller}, config_with(1.0 / 60.0)};
+};
+
 }  // namespace
 
 TEST(HostLoop, ATickWaitsForTheRestOfItsArrival) {
     const auto packets = frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::More);
-    loop::ManualClock clock;
-    perception::Pipeline pipeline(testkit::pipeline_config());
-    Seeing controller(pipeline);
-    loop::HostLoop host_loop({pipeline, clock, &controller}, config_with(1.0 / 60.0));
+    SeeingLoop l;
+    auto& [clock, pipeline, controller, host_loop] = l;
     for (std::size_t i = 0; i < packets.size(); ++i) {
         const std::size_t ticks = controller.seen.size();
         CHECK(host_loop.step(packets[i]).ok());
@@ -156,10 +162,8 @@ TEST(HostLoop, ALogsTickIsMadeWhenTheNextRecordIsNotOfItsArrival) {
     // Recorded packets (Arrival::Unknown) with the batches a live run recorded after its
     // ticks: a tick is made before the next record that is not of its arrival.
     auto packets = frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::Unknown);
-    loop::ManualClock clock;
-    perception::Pipeline pipeline(testkit::pipeline_config());
-    Seeing controller(pipeline);
-    loop::HostLoop host_loop({pipeline, clock, &controller}, config_with(1.0 / 60.0));
+    SeeingLoop l;
+    auto& [clock, pipeline, controller, host_loop] = l;
     for (std::size_t i = 0; i < packets.size(); ++i) {
         const std::size_t ticks = controller.seen.size();
         CHECK(host_loop.step(packets[i]).ok());
@@ -172,12 +176,10 @@ TEST(HostLoop, ALogsTickIsMadeWhenTheNextRecordIsNotOfItsArrival) {
     CHECK(controller.seen.size() >= 55);
     for (const auto& [sequence, taken] : controller.seen) UNSIGNED_LONGS_EQUAL(taken - 1, sequence);
     // The same ticks as a live run told where its arrivals end.
-    const auto live_packets = frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::More);
-    perception::Pipeline live_pipeline(testkit::pipeline_config());
-    Seeing live(live_pipeline);
-    loop::HostLoop live_loop({live_pipeline, clock, &live}, config_with(1.0 / 60.0));
-    for (const auto& p : live_packets) CHECK(live_loop.step(p).ok());
-    CHECK(live.seen == controller.seen);
+    SeeingLoop live;
+    for (const auto& p : frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::More))
+        CHECK(live.host_loop.step(p).ok());
+    CHECK(live.controller.seen == controller.seen);
 }
 
 TEST(HostLoop, SnapshotDigestChainsEverySnapshotUnlessSpared) {
