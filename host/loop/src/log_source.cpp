@@ -41,9 +41,40 @@ Classified classify(const log::Record& r) {
     return {};
 }
 
+// Vision and referee packets of one receive time are one arrival (as live: one read's).
+bool frame_input(const Packet& p) {
+    return p.kind == PacketKind::Vision || p.kind == PacketKind::VisionLegacy || p.kind == PacketKind::Referee;
+}
+
 }  // namespace
 
 Result<SourceStatus, SourceError> LogSource::next(Packet& out, int /*wait_ms: a file never waits*/) {
+    if (ahead_) {
+        out.receive_ns = ahead_->receive_ns;
+        out.kind = ahead_->kind;
+        out.bytes.swap(ahead_->bytes);
+        ahead_.reset();
+    } else if (after_) {
+        const auto r = *after_;  // how the log ended, after its last packet
+        after_.reset();
+        return r;
+    } else if (auto r = fetch(out); !r || r.value() != SourceStatus::Packet) {
+        return r;
+    }
+    // The packet after, to tell whether it is of this one's arrival.
+    Packet following;
+    if (auto r = fetch(following); r && r.value() == SourceStatus::Packet) {
+        ahead_ = std::move(following);
+    } else {
+        after_ = r;
+    }
+    const bool joined = ahead_ && frame_input(out) && frame_input(*ahead_) && ahead_->receive_ns == out.receive_ns;
+    out.arrival = joined ? Arrival::More : Arrival::Last;
+    if (clock_ != nullptr) clock_->set(out.receive_ns);
+    return SourceStatus::Packet;
+}
+
+Result<SourceStatus, SourceError> LogSource::fetch(Packet& out) {
     while (!ended_) {
         const std::uint64_t at = reader_.offset();
         auto next = reader_.next();
@@ -80,11 +111,9 @@ Result<SourceStatus, SourceError> LogSource::next(Packet& out, int /*wait_ms: a 
             case PacketKind::GrsimStatus:
             case PacketKind::RobotFeedback: ++stats_.simulator_reports; break;
         }
-        if (clock_ != nullptr) clock_->set(r.receive_ns);
         out.receive_ns = r.receive_ns;
         out.kind = c.packet;
         out.bytes.swap(r.payload);
-        out.arrival = Arrival::Unknown;  // the next record tells
         return SourceStatus::Packet;
     }
     ended_ = true;

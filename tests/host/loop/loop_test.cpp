@@ -117,17 +117,17 @@ class Seeing final : public soccer::Controller {
 };
 
 // match_packets' frames (four cameras', a referee message now and then, within 5 ms) as
-// arrivals: each frame's packets at its first one's time.
-std::vector<loop::Packet> frames_as_arrivals(std::vector<loop::Packet> packets, loop::Arrival within) {
+// arrivals: each frame's packets at its first one's time, the last one saying so or not
+// (a source that cannot tell where the arrival ends).
+std::vector<loop::Packet> frames_as_arrivals(std::vector<loop::Packet> packets, bool last_says_so) {
     constexpr std::int64_t kFrameSpreadNs = 5'000'000;
-    const loop::Arrival last = within == loop::Arrival::More ? loop::Arrival::Last : within;
     std::size_t first = 0;
     for (std::size_t k = 0; k < packets.size(); ++k) {
         if (packets[k].receive_ns - packets[first].receive_ns > kFrameSpreadNs) first = k;
         packets[k].receive_ns = packets[first].receive_ns;
         const bool ends =
             k + 1 == packets.size() || packets[k + 1].receive_ns - packets[first].receive_ns > kFrameSpreadNs;
-        packets[k].arrival = ends ? last : within;
+        packets[k].arrival = ends && last_says_so ? loop::Arrival::Last : loop::Arrival::More;
     }
     return packets;
 }
@@ -143,7 +143,7 @@ struct SeeingLoop {
 }  // namespace
 
 TEST(HostLoop, ATickWaitsForTheRestOfItsArrival) {
-    const auto packets = frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::More);
+    const auto packets = frames_as_arrivals(testkit::match_packets(1.0, false), true);
     SeeingLoop l;
     auto& [clock, pipeline, controller, host_loop] = l;
     for (std::size_t i = 0; i < packets.size(); ++i) {
@@ -158,16 +158,15 @@ TEST(HostLoop, ATickWaitsForTheRestOfItsArrival) {
     for (const auto& [sequence, taken] : controller.seen) UNSIGNED_LONGS_EQUAL(taken - 1, sequence);
 }
 
-TEST(HostLoop, ALogsTickIsMadeWhenTheNextRecordIsNotOfItsArrival) {
-    // Recorded packets (Arrival::Unknown) with the batches a live run recorded after its
-    // ticks: a tick is made before the next record that is not of its arrival.
-    auto packets = frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::Unknown);
+TEST(HostLoop, AHeldTickIsMadeBeforeAPacketOfAnotherArrival) {
+    // A source that never says where an arrival ends: each tick is made before the first
+    // packet of the next, or at finish(), and they are the ticks a source that says so gets.
+    auto packets = frames_as_arrivals(testkit::match_packets(1.0, false), false);
     SeeingLoop l;
     auto& [clock, pipeline, controller, host_loop] = l;
     for (std::size_t i = 0; i < packets.size(); ++i) {
         const std::size_t ticks = controller.seen.size();
         CHECK(host_loop.step(packets[i]).ok());
-        // Ticks come only with a record that starts the next arrival.
         if (i > 0 && packets[i].receive_ns == packets[i - 1].receive_ns)
             UNSIGNED_LONGS_EQUAL(ticks, controller.seen.size());
     }
@@ -175,11 +174,10 @@ TEST(HostLoop, ALogsTickIsMadeWhenTheNextRecordIsNotOfItsArrival) {
     CHECK_FALSE(host_loop.holds_tick());
     CHECK(controller.seen.size() >= 55);
     for (const auto& [sequence, taken] : controller.seen) UNSIGNED_LONGS_EQUAL(taken - 1, sequence);
-    // The same ticks as a live run told where its arrivals end.
-    SeeingLoop live;
-    for (const auto& p : frames_as_arrivals(testkit::match_packets(1.0, false), loop::Arrival::More))
-        CHECK(live.host_loop.step(p).ok());
-    CHECK(live.controller.seen == controller.seen);
+    SeeingLoop told;
+    for (const auto& p : frames_as_arrivals(testkit::match_packets(1.0, false), true))
+        CHECK(told.host_loop.step(p).ok());
+    CHECK(told.controller.seen == controller.seen);
 }
 
 TEST(HostLoop, SnapshotDigestChainsEverySnapshotUnlessSpared) {

@@ -130,6 +130,39 @@ TEST(Sources, UdpSourceTakingWhatIsKnownToWaitGivesNextsOrderWithoutAskingEmptyS
     CHECK(b.kind == loop::PacketKind::Referee);
 }
 
+TEST(Sources, LogRecordsOfOneReceiveTimeAreOneArrival) {
+    const std::string path = testkit::temp_path("_arrival.log");
+    {
+        auto w = log::LogWriter::create(path);
+        const std::vector<std::uint8_t> b{7};
+        for (const auto& [ns, type] : {std::pair{10, log::MessageType::Vision2014},
+                                       {10, log::MessageType::Blank},  // skipped: not a packet
+                                       {10, log::MessageType::Vision2014},
+                                       {10, log::MessageType::Referee2013},
+                                       {10, log::kRdCommandBatch},
+                                       {10, log::MessageType::Vision2014},
+                                       {20, log::MessageType::Vision2014},
+                                       {30, log::MessageType::Vision2014}})
+            CHECK(w.value().write(ns, type, b).ok());
+        CHECK(w.value().close().ok());
+    }
+    auto reader = log::LogReader::open(std::move(log::open_file_source(path).value()));
+    std::remove(path.c_str());
+    loop::ManualClock clock;
+    loop::LogSource source(reader.value(), &clock);
+    const std::pair<std::int64_t, loop::Arrival> want[] = {
+        {10, loop::Arrival::More}, {10, loop::Arrival::More}, {10, loop::Arrival::Last}, {10, loop::Arrival::Last},
+        {10, loop::Arrival::Last}, {20, loop::Arrival::Last}, {30, loop::Arrival::Last}};
+    loop::Packet p;
+    for (const auto& [ns, arrival] : want) {
+        CHECK(source.next(p, 0).value() == loop::SourceStatus::Packet);
+        LONGS_EQUAL(ns, p.receive_ns);
+        LONGS_EQUAL(ns, clock.now_ns());  // read ahead, but on the clock only when given
+        CHECK(p.arrival == arrival);
+    }
+    CHECK(source.next(p, 0).value() == loop::SourceStatus::End);
+}
+
 TEST(Sources, UdpDatagramsOneReadFindsAreOneArrivalWithOneReceiveTime) {
     loop::ManualClock clock;
     UdpPair live, sim;
@@ -192,7 +225,7 @@ TEST(Sources, LogSourceGivesOurRecordsAndSkipsOthersAndDrivesTheClock) {
         LONGS_EQUAL(ns, p.receive_ns);
         LONGS_EQUAL(ns, clock.now_ns());
         CHECK(p.kind == kind);
-        CHECK(p.arrival == loop::Arrival::Unknown);  // the next record tells
+        CHECK(p.arrival == loop::Arrival::Last);  // each at a time of its own
         LONGS_EQUAL(1, p.bytes.size());
     }
     CHECK(source.next(p, 0).value() == loop::SourceStatus::End);

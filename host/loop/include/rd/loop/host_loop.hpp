@@ -90,8 +90,8 @@ class HostLoop {
     HostLoop(const LoopParts& parts, const LoopConfig& config, LoopHooks hooks = {});
 
     [[nodiscard]] Result<Ok, LoopError> step(const Packet& packet);
-    // Makes a tick that waits for the rest of its arrival (Arrival::Unknown) now: the source
-    // has nothing more for the moment.
+    // Makes a tick that waits for the rest of its arrival now: the source has nothing more
+    // for the moment (step() makes it before a packet of another arrival, too).
     [[nodiscard]] Result<Ok, LoopError> flush();
     // Whether a tick waits for the rest of its arrival.
     [[nodiscard]] bool holds_tick() const { return held_tick_ns_.has_value(); }

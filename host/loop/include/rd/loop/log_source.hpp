@@ -3,7 +3,8 @@
 // own geometry message), referee, type-1 records by their guessed format, and our own
 // records (telemetry received, command batches sent). The index record is counted and
 // skipped, like other types. Each record's receive time is put on the clock before its
-// packet is returned, so in replay the host's clock is the log's. A log that ends early
+// packet is returned, so in replay the host's clock is the log's. Vision and referee records
+// of one receive time are one arrival (Packet::arrival), as one read of the sockets was. A log that ends early
 // (a recorder killed mid-write) gives what it holds, then a Read error saying where it
 // was cut; `stats().stop` keeps why.
 #include <cstdint>
@@ -49,11 +50,16 @@ class LogSource final : public PacketSource {
     [[nodiscard]] const LogSourceStats& stats() const { return stats_; }
 
    private:
+    // The next packet of the file, without putting it on the clock.
+    [[nodiscard]] Result<SourceStatus, SourceError> fetch(Packet& out);
+
     log::LogReader& reader_;
     ManualClock* clock_;
     LogWindow window_;
     LogSourceStats stats_;
     bool ended_ = false;
+    std::optional<Packet> ahead_;                             // read to tell where an arrival ends
+    std::optional<Result<SourceStatus, SourceError>> after_;  // the end (or damage) met reading ahead
 };
 
 }  // namespace rd::loop

@@ -27,9 +27,8 @@ inline constexpr std::size_t kPacketKinds = 7;
 // system call and stamped with the same receive time. A tick due on a packet waits for the
 // rest of its arrival, so a decision sees the whole frame, not its first camera.
 enum class Arrival : std::uint8_t {
-    Last,     // nothing more came with it (also what a source says that cannot tell)
-    More,     // the source's next packet is of the same arrival
-    Unknown,  // a log's record: the next one tells (vision or referee, the same receive time)
+    Last,  // nothing more came with it (also what a source says that cannot tell)
+    More,  // the source's next packet is of the same arrival
 };
 
 struct Packet {
