@@ -53,9 +53,9 @@ std::size_t members(LoopSettings& c) {
     return 1;
 }
 std::size_t members(BallConfig& c) {
-    [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m, n, o, p, q, r, t, u, v, w, x, y, chip_window, chip_min,
+    [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m, n, o, p, q, r, t, u, v, w, x, y, z, chip_window, chip_min,
                             chip_gain, chip_vz, flight_gate, flight_lost, flight_end, hop_first, hop_other, hop_z] = c;
-    return 33;
+    return 34;
 }
 std::size_t members(tracker::RobotConfig& c) {
     [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m] = c;
@@ -163,8 +163,11 @@ Section<HostConfig> ball_section() {
                                                            "how fast the rolling deceleration may wander"),
                 B::real<&BallConfig::slide_decel_walk_mps2>("slide_decel_walk_mps2", "m/s^2/sqrt(s)", {0.0, 10.0},
                                                             "... the sliding deceleration"),
+                B::real<&BallConfig::restitution_sigma>("restitution_sigma", "", {0.0, 1.0},
+                                                        "how well the restitutions are known"),
                 B::real<&BallConfig::bounce_speed_sigma>("bounce_speed_sigma", "", {0.0, 2.0},
-                                                         "fraction of the speed uncertain after a bounce"),
+                                                         "fraction of the speed uncertain across the contact normal "
+                                                         "after a bounce"),
                 B::real<&BallConfig::meas_sigma_m>("meas_sigma_m", "m", kPositive, "SSL-Vision position noise"),
                 B::real<&BallConfig::timing_sigma_s>("timing_sigma_s", "s", {0.0, 0.1},
                                                      "camera clock offsets and jitter, as noise along the motion"),

@@ -109,9 +109,14 @@ void BallFilter::predict(double t_s, const BallConfig& config, const BallWorldMo
     q(4, 4) = config.roll_decel_walk_mps2 * config.roll_decel_walk_mps2 * dt;
     q(5, 5) = config.slide_decel_walk_mps2 * config.slide_decel_walk_mps2 * dt;
     if (base.report.bounced) {
-        // Restitution is a guess: the speed after a bounce is uncertain.
-        const double sv = config.bounce_speed_sigma * base.x.segment<2>(2).norm();
-        q.block<2, 2>(2, 2) += Eigen::Matrix2d::Identity() * (sv * sv);
+        // Restitution is a guess: the speed off the contact is uncertain along its normal by
+        // the restitution's uncertainty times the speed it came in at; across it (contact
+        // friction, spin) by less. An isotropic spread would let one noisy detection turn it.
+        const double sn = config.restitution_sigma * base.report.bounce_in_mps;
+        const double st = config.bounce_speed_sigma * base.x.segment<2>(2).norm();
+        const Eigen::Vector2d n = base.report.bounce_normal;
+        const Eigen::Matrix2d nn = n * n.transpose();
+        q.block<2, 2>(2, 2) += nn * (sn * sn) + (Eigen::Matrix2d::Identity() - nn) * (st * st);
     }
     x_ = base.x;
     spin_vel_ = base.spin;

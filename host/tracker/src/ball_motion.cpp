@@ -46,7 +46,7 @@ void reflect(BallKinematics& b, const Eigen::Vector2d& n, const Eigen::Vector2d&
     b.vel_mps -= (1.0 + e) * vn * n;
 }
 
-bool walls_bounce(BallKinematics& b, const Walls& w, const BallParams& p) {
+bool walls_bounce(BallKinematics& b, const Walls& w, const BallParams& p, MotionReport& report) {
     if (w.x_m <= 0.0) return false;
     bool bounced = false;
     const double r = p.radius_m;
@@ -57,6 +57,9 @@ bool walls_bounce(BallKinematics& b, const Walls& w, const BallParams& p) {
         if (b.vel_mps(axis) * side <= 0.0) return;
         const double over = std::abs(coord) - (limit - r);
         b.pos_m(axis) = side * (limit - r - p.wall_restitution * over);
+        report.bounce_normal = Eigen::Vector2d::Zero();
+        report.bounce_normal(axis) = -side;
+        report.bounce_in_mps = std::abs(b.vel_mps(axis));
         b.vel_mps(axis) = -p.wall_restitution * b.vel_mps(axis);
         bounced = true;
     };
@@ -66,7 +69,8 @@ bool walls_bounce(BallKinematics& b, const Walls& w, const BallParams& p) {
     return bounced;
 }
 
-bool robots_bounce(BallKinematics& b, double t_s, std::span<const Obstacle> obstacles, const BallParams& p) {
+bool robots_bounce(BallKinematics& b, double t_s, std::span<const Obstacle> obstacles, const BallParams& p,
+                   MotionReport& report) {
     bool bounced = false;
     for (const Obstacle& o : obstacles) {
         const Eigen::Vector2d at = o.pos_m + o.vel_mps * (t_s - o.t_s);
@@ -75,9 +79,12 @@ bool robots_bounce(BallKinematics& b, double t_s, std::span<const Obstacle> obst
         const double reach = o.radius_m + p.radius_m;
         if (dist >= reach || dist < 1e-9) continue;
         const Eigen::Vector2d n = d / dist;
-        if ((b.vel_mps - o.vel_mps).dot(n) >= 0.0) continue;
+        const double in = -(b.vel_mps - o.vel_mps).dot(n);
+        if (in <= 0.0) continue;
         reflect(b, n, o.vel_mps, p.robot_restitution);
         b.pos_m = at + n * reach;
+        report.bounce_normal = n;
+        report.bounce_in_mps = in;
         bounced = true;
     }
     return bounced;
@@ -114,9 +121,14 @@ BallKinematics propagate(const BallKinematics& start, double t0_s, double dt_s, 
             b.spin_vel_mps = b.vel_mps;
         }
         // The spin is left as it was: after a bounce the ball slides.
-        const bool off_wall = walls_bounce(b, walls, params);
-        const bool off_robot = robots_bounce(b, t0_s + (i + 1) * h, obstacles, params);
-        if ((off_wall || off_robot) && report != nullptr) report->bounced = true;
+        MotionReport bounce;
+        const bool off_wall = walls_bounce(b, walls, params, bounce);
+        const bool off_robot = robots_bounce(b, t0_s + (i + 1) * h, obstacles, params, bounce);
+        if ((off_wall || off_robot) && report != nullptr) {
+            report->bounced = true;
+            report->bounce_normal = bounce.bounce_normal;
+            report->bounce_in_mps = bounce.bounce_in_mps;
+        }
     }
     return b;
 }

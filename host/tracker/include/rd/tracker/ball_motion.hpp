@@ -47,6 +47,10 @@ struct Obstacle {
 
 struct MotionReport {
     bool bounced = false;
+    // The last bounce: its contact normal (unit, into the free space) and how fast the ball
+    // came in along it (relative to the surface).
+    Eigen::Vector2d bounce_normal{0.0, 0.0};
+    double bounce_in_mps = 0.0;
     bool started_rolling = false;
 };
 

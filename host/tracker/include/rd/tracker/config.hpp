@@ -15,7 +15,8 @@ struct BallConfig {
     double slide_accel_noise_mps2 = 0.6;  // ... while sliding: the friction is less regular
     double roll_decel_walk_mps2 = 0.03;   // how fast the rolling deceleration may wander, per sqrt(s)
     double slide_decel_walk_mps2 = 0.5;   // ... the sliding deceleration
-    double bounce_speed_sigma = 0.25;     // fraction of the speed uncertain after a bounce
+    double restitution_sigma = 0.1;       // how well the restitutions are known
+    double bounce_speed_sigma = 0.1;      // fraction of the speed uncertain across the contact normal after a bounce
     double meas_sigma_m = 0.003;          // SSL-Vision position noise
     double timing_sigma_s = 0.0006;       // camera clock offsets and exposure jitter, as noise along the motion
     double gate_sigma = 4.5;              // innovation gate in standard deviations
