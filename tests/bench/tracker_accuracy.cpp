@@ -10,6 +10,7 @@
 #include <cstring>
 #include <vector>
 
+#include "kick_reference.hpp"
 #include "world_scenarios.hpp"
 #include "world_scoring.hpp"
 
@@ -289,6 +290,78 @@ void spread_table() {
         lying.fast, lying.n, lying.fastest_mps);
 }
 
+// Kicks from rest, seed by seed: what the detections allow against what the tracker makes of
+// them. The velocity counted from the first detection 10 ms or more after the first 2 cm off
+// (as above): the Cramer-Rao bound of the detections exposed since the kick at that frame
+// (their times alone), the worst error of the reference (kick_reference.hpp: the truth's own
+// model, its deceleration, flat priors; the best the noise drawn allows) and the tracker's;
+// then counted from the frame with which that bound reaches a third of the 0.5 m/s target
+// (an efficient estimate exceeds it with 0.3 % chance per instant).
+constexpr double kSigma_m = 0.003;
+constexpr double kBoundTarget_mps = 0.5 / 3.0;
+
+struct SeedKick {
+    double bound_mps, tracker_mps, reference_mps, excess_mps, tracker_bound_mps, reference_bound_mps;
+};
+
+SeedKick seed_kick(std::uint64_t seed, double speed) {
+    const WorldScene s = kick_scene({0.5, seed, {}}, speed, 0.0, static_cast<double>(seed % 8) / 480.0);
+    const auto at10 =
+        after_detections_apart(*s.world, s.frames, BallEventKind::Kick, kApart_s, 0.1, kShowsEventBeyondNoise_m);
+    SeedKick k{};
+    double latest = 0.0;
+    for (std::size_t i = 0; i < s.frames.size(); ++i) {
+        latest = std::max(latest, s.frames[i].frame.t_capture_s);
+        if (!at10(i, latest)) continue;
+        k.bound_mps = velocity_bound_at(*s.world, s.frames, BallEventKind::Kick, i, kSigma_m);
+        break;
+    }
+    auto a = make_tracker(s, false);
+    const auto r10 = score_kick_against_reference(a, s.frames, *s.world, at10, kSigma_m);
+    auto b = make_tracker(s, false);
+    const auto rb = score_kick_against_reference(
+        b, s.frames, *s.world,
+        after_velocity_bound(*s.world, s.frames, BallEventKind::Kick, kSigma_m, kBoundTarget_mps), kSigma_m);
+    k.tracker_mps = r10.tracker_mps.value;
+    k.reference_mps = r10.reference_mps.value;
+    k.excess_mps = r10.excess_mps.value;
+    k.tracker_bound_mps = rb.tracker_mps.value;
+    k.reference_bound_mps = rb.reference_mps.value;
+    return k;
+}
+
+void kick_seed_table() {
+    std::printf(
+        "\nKicks from rest over 24 seeds, worst velocity error in the first 100 ms [m/s]: from the 1st detection 10 ms "
+        "after\nthe 1st 2 cm off: the Cramer-Rao bound there, the reference's (best possible) worst, the tracker's, "
+        "the tracker's\nworst excess over the reference at one instant; from the frame with which the bound is <= "
+        "0.5/3 m/s: reference, tracker\n");
+    std::printf("%-6s %-5s | %6s %6s %6s %6s | %6s %6s\n", "seed", "kick", "bound", "ref", "trk", "excess", "ref_b",
+                "trk_b");
+    for (const double speed : {3.0, 4.5, 6.0}) {
+        std::vector<SeedKick> all;
+        for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+            all.push_back(seed_kick(seed, speed));
+            const SeedKick& k = all.back();
+            std::printf("%-6llu %-5.1f | %6.3f %6.3f %6.3f %6.3f | %6.3f %6.3f\n",
+                        static_cast<unsigned long long>(seed), speed, k.bound_mps, k.reference_mps, k.tracker_mps,
+                        k.excess_mps, k.reference_bound_mps, k.tracker_bound_mps);
+        }
+        const auto stat = [&](double SeedKick::*f, bool worst) {
+            std::vector<double> v;
+            for (const SeedKick& k : all) v.push_back(k.*f);
+            std::sort(v.begin(), v.end());
+            return worst ? v.back() : v[v.size() / 2];
+        };
+        for (const bool worst : {false, true}) {
+            std::printf("%-6s %-5.1f | %6.3f %6.3f %6.3f %6.3f | %6.3f %6.3f\n", worst ? "max" : "median", speed,
+                        stat(&SeedKick::bound_mps, worst), stat(&SeedKick::reference_mps, worst),
+                        stat(&SeedKick::tracker_mps, worst), stat(&SeedKick::excess_mps, worst),
+                        stat(&SeedKick::reference_bound_mps, worst), stat(&SeedKick::tracker_bound_mps, worst));
+        }
+    }
+}
+
 void vanish_row() {
     const WorldScene s = vanish_scene({0.5, 51, {}});
     auto t = make_tracker(s, false);
@@ -321,6 +394,7 @@ int main(int argc, char** argv) {
     kick_table(quick);
     bounce_table(quick);
     if (!quick) spread_table();
+    if (!quick) kick_seed_table();
     vanish_row();
     robot_table();
     return 0;

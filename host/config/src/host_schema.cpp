@@ -53,8 +53,9 @@ std::size_t members(LoopSettings& c) {
     return 1;
 }
 std::size_t members(BallConfig& c) {
-    [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m, n, o, p, q, r, t, u, v, w, x, y, z, chip_window, chip_min,
-                            chip_gain, chip_vz, flight_gate, flight_lost, flight_end, hop_first, hop_other, hop_z] = c;
+    [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m, n, o, p, q, r, t, u, v, w, x, y, z, chip_window,
+                            chip_min, chip_gain, chip_vz, flight_gate, flight_lost, flight_end, hop_first, hop_other,
+                            hop_z] = c;
     return 34;
 }
 std::size_t members(tracker::RobotConfig& c) {

@@ -1,4 +1,5 @@
-add_library(rd_perception_testkit STATIC synthetic.cpp accuracy.cpp ball_world.cpp world_scoring.cpp world_scenarios.cpp)
+add_library(rd_perception_testkit STATIC synthetic.cpp accuracy.cpp ball_world.cpp world_scoring.cpp world_scenarios.cpp
+    kick_reference.cpp)
 target_include_directories(rd_perception_testkit PUBLIC .)
 target_link_libraries(rd_perception_testkit PUBLIC rd_tracker rd_vision)
 rd_target_defaults(rd_perception_testkit)

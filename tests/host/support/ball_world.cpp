@@ -10,7 +10,6 @@ namespace rd::testkit {
 
 namespace {
 
-constexpr double kGravity = 9.81;
 constexpr double kStep_s = 1e-4;
 constexpr double kRollingSlip_mps = 1e-6;  // contact slip below this: rolling
 constexpr double kSpinDecay_per_s = 1.0;   // vertical spin dies by pivoting friction
@@ -71,7 +70,7 @@ void BallWorld::step(double t_s, double dt) {
     if (!b.rolling) {
         const Eigen::Vector2d u = slip(b, r);
         const double slip_speed = u.norm();
-        const double friction = physics_.slide_friction * kGravity;
+        const double friction = physics_.sliding_decel_mps2();
         // The slip shrinks at (1 + 1/k) times the friction deceleration, along a line.
         const double slip_rate = friction * (1.0 + 1.0 / k);
         const double fraction = slip_speed <= slip_rate * dt ? slip_speed / (slip_rate * dt) : 1.0;

@@ -27,6 +27,7 @@
 namespace rd::testkit {
 
 struct BallPhysics {
+    static constexpr double kGravity_mps2 = 9.81;
     double radius_m = 0.0215;
     double inertia_factor = 0.39;  // I = k m r^2: a golf ball is nearly, not quite, a solid sphere (0.4)
     double slide_friction = 0.35;  // kinetic friction coefficient on carpet: 3.4 m/s^2 while sliding
@@ -38,6 +39,7 @@ struct BallPhysics {
     double contact_friction = 0.3;    // tangential impulse limit at walls and robots
     double wall_x_m = 6.3;            // the walls: |x| = field length / 2 + boundary (Division A)
     double wall_y_m = 4.8;
+    [[nodiscard]] double sliding_decel_mps2() const { return slide_friction * kGravity_mps2; }
 };
 
 struct WorldRobot {
@@ -111,6 +113,7 @@ class BallWorld {
     [[nodiscard]] std::vector<Measurement> run(double t_end_s, const std::vector<WorldCamera>& cameras,
                                                const WorldSensor& sensor);
     [[nodiscard]] const std::vector<BallEvent>& events() const { return events_; }
+    [[nodiscard]] const BallPhysics& physics() const { return physics_; }
     // The truth at any time of the last run (sampled every 1 ms).
     [[nodiscard]] BallState truth_at(double t_s) const;
 

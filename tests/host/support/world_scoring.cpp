@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rd/tracker/robot_filter.hpp"
 
@@ -131,6 +132,77 @@ FrameWindow after_detections_apart(const BallWorld& world, const std::vector<Mea
                                    double apart_s, double span_s, double off_m) {
     return from_detection(world, frames, kind, span_s, off_m,
                           [apart_s](int, double after_first_s) { return after_first_s >= apart_s; });
+}
+
+double line_velocity_bound(std::span<const double> t_s, double sigma_m) {
+    if (t_s.size() < 2) return std::numeric_limits<double>::infinity();
+    double mean = 0.0;
+    for (const double t : t_s) mean += t;
+    mean /= static_cast<double>(t_s.size());
+    double spread = 0.0;
+    for (const double t : t_s) spread += (t - mean) * (t - mean);
+    return spread > 0.0 ? sigma_m / std::sqrt(spread) : std::numeric_limits<double>::infinity();
+}
+
+namespace {
+
+// Whether the frame shows the ball exposed after the event and moving as it does after it
+// (within span_s of it).
+struct ExposedAfter {
+    double t_s;
+    double span_s;
+    Eigen::Vector2d before;
+    double change;
+    ExposedAfter(const BallWorld& world, const BallEvent& e, double span)
+        : t_s(e.t_s),
+          span_s(span),
+          before(world.truth_at(e.t_s - 0.001).vel_mps),
+          change((world.truth_at(e.t_s + 0.001).vel_mps - before).norm()) {}
+    [[nodiscard]] bool operator()(const Measurement& m) const {
+        const double t = m.frame.t_capture_s;
+        if (m.frame.balls.empty() || !m.truth.ball_vel_mps || t < t_s - 0.002 || t >= t_s + span_s) return false;
+        return (*m.truth.ball_vel_mps - before).norm() >= 0.5 * change;
+    }
+};
+
+}  // namespace
+
+FrameWindow after_velocity_bound(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,
+                                 double sigma_m, double bound_mps, double span_s) {
+    struct Span {
+        std::size_t from_frame;
+        double until_s;
+    };
+    std::vector<Span> spans;
+    for (const BallEvent& e : world.events()) {
+        if (e.kind != kind) continue;
+        const ExposedAfter exposed(world, e, span_s);
+        std::vector<double> times;
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+            if (!exposed(frames[i])) continue;
+            times.push_back(frames[i].frame.t_capture_s);
+            if (line_velocity_bound(times, sigma_m) > bound_mps) continue;
+            spans.push_back({i, e.t_s + span_s});
+            break;
+        }
+    }
+    return [spans](std::size_t frame, double t) {
+        return std::any_of(spans.begin(), spans.end(),
+                           [&](const Span& s) { return frame >= s.from_frame && t < s.until_s; });
+    };
+}
+
+double velocity_bound_at(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,
+                         std::size_t frame, double sigma_m) {
+    const auto e = std::find_if(world.events().begin(), world.events().end(),
+                                [kind](const BallEvent& x) { return x.kind == kind; });
+    if (e == world.events().end()) return std::numeric_limits<double>::infinity();
+    const ExposedAfter exposed(world, *e, 1.0);
+    std::vector<double> times;
+    for (std::size_t i = 0; i <= frame && i < frames.size(); ++i) {
+        if (exposed(frames[i])) times.push_back(frames[i].frame.t_capture_s);
+    }
+    return line_velocity_bound(times, sigma_m);
 }
 
 RobotScore score_robot(tracker::Tracker& tracker, const std::vector<Measurement>& frames, const WorldRobot& robot,

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "accuracy.hpp"
@@ -69,6 +70,21 @@ constexpr double kShowsEventBeyondNoise_m = 0.02;
 [[nodiscard]] FrameWindow after_detections_apart(const BallWorld& world, const std::vector<Measurement>& frames,
                                                  BallEventKind kind, double apart_s, double span_s = 0.1,
                                                  double off_m = kShowsEvent_m);
+
+// The Cramer-Rao bound of the velocity that detections at these capture times allow at
+// sigma_m noise, when where and when the ball set off are unknown (a kick at an unknown
+// instant, a bounce): the slope of a line through them, sigma / sqrt(sum (t - mean t)^2).
+// It depends on the times alone, not on what the noise drew. Infinite below two instants.
+[[nodiscard]] double line_velocity_bound(std::span<const double> t_s, double sigma_m);
+// From the frame with which the detections exposed since each event of this kind (their
+// ball moving as it does after it) bound the velocity to bound_mps, to span_s after the event.
+[[nodiscard]] FrameWindow after_velocity_bound(const BallWorld& world, const std::vector<Measurement>& frames,
+                                               BallEventKind kind, double sigma_m, double bound_mps,
+                                               double span_s = 0.1);
+// The bound the detections exposed since the first event of this kind allow with the frames
+// up to and including frames[frame].
+[[nodiscard]] double velocity_bound_at(const BallWorld& world, const std::vector<Measurement>& frames,
+                                       BallEventKind kind, std::size_t frame, double sigma_m);
 
 // The detection of the ball after t_s (1 = the first) after which the estimate is
 // within tolerance_m of the truth; 0 if none of the next 60 does.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "kick_reference.hpp"
 #include "world_scenarios.hpp"
 #include "world_scoring.hpp"
 
@@ -74,50 +75,84 @@ TEST(WorldTracking, KickFromRestSlidesThenRolls) {
     CHECK(settle.back() <= 0.05);
 }
 
-// Measured from the frame that brings a detection showing the kick (no tracker can know
-// of it sooner; from the kick instant the error is the speed times the cameras' wait),
-// the ball 2 cm off where it lay (beyond the noise: world_scoring.hpp): within 20 mm from
-// the first such detection on (the target is 30; 15.6 mm here, 14.4 with clang's
-// noise draws; counted from the first detection 1 cm off, 21.4 and 59.7 mm: a 6 m/s kick
-// 2 ms before an exposure is seen within the noise of the ball lying, and the estimate
-// stays there until the next detection 12 ms later), and the velocity within 0.5 m/s from
-// the first such detection 10 ms or more after the first (0.49 here, 0.36 with clang's).
-// Not from the second detection as such: here two cameras see the ball 3-5 ms apart, and
-// two detections that close tell the speed to +-1 m/s at 3 mm noise whatever the tracker
-// does (the noise alone of the 8 kicks' first two detections is up to 2.1 m/s over their
-// interval).
+// Kicks of 3, 4.5 and 6 m/s in 24 seeds (the noise, the cameras' jitter, the kick at 8
+// instants over a frame period), counted from the frame that brings what shows the kick (no
+// tracker can know of it sooner). The position within the 30 mm from the first
+// detection 2 cm off where the ball lay (beyond the noise: world_scoring.hpp; 22.7 mm at worst
+// here). The velocity within the 0.5 m/s from the frame with which the detections
+// since the kick bound it to a third of that (after_velocity_bound: the Cramer-Rao bound from
+// their times alone; 0.40 m/s at worst here): before, the noise drawn decides, not the tracker
+// (next test).
+namespace {
+
+constexpr int kKickSeeds = 24;
+constexpr double kSigma_m = 0.003;
+
+WorldScene kick_seed(int seed, double speed) {
+    return kick_scene({0.5, static_cast<std::uint64_t>(seed), {}}, speed, 0.0, (seed % 8) / 480.0);
+}
+
+}  // namespace
+
 TEST(WorldTracking, KickFromRestOnceTheCamerasShowIt) {
     for (const double speed : {3.0, 4.5, 6.0}) {
-        for (int phase = 0; phase < 8; ++phase) {  // the kick at 8 instants over a frame period
-            const WorldScene s =
-                kick_scene({0.5, 21 + static_cast<std::uint64_t>(phase), {}}, speed, 0.0, phase / 480.0);
+        for (int seed = 1; seed <= kKickSeeds; ++seed) {
+            const WorldScene s = kick_seed(seed, speed);
             auto a = make_tracker(s, false);
             const auto first =
                 score_ball(a, s.frames, *s.world,
                            after_detections(*s.world, s.frames, BallEventKind::Kick, 1, 0.1, kShowsEventBeyondNoise_m));
             CHECK(first.pos_m.n > 15);
-            CHECK(first.worst_pos_m.value <= 0.02);
+            CHECK(first.worst_pos_m.value <= 0.03);
             auto b = make_tracker(s, false);
-            const auto apart = score_ball(
-                b, s.frames, *s.world,
-                after_detections_apart(*s.world, s.frames, BallEventKind::Kick, 0.01, 0.1, kShowsEventBeyondNoise_m));
-            CHECK(apart.pos_m.n > 10);
-            CHECK(apart.worst_vel_mps.value <= 0.5);
+            const auto bounded =
+                score_ball(b, s.frames, *s.world,
+                           after_velocity_bound(*s.world, s.frames, BallEventKind::Kick, kSigma_m, 0.5 / 3.0));
+            CHECK(bounded.pos_m.n > 10);
+            CHECK(bounded.worst_vel_mps.value <= 0.5);
         }
     }
 }
 
-TEST(WorldTracking, BounceOffTheWall) {
-    check_bounce(wall_scene({0.35, 7, {}}, 0.0), BallEventKind::WallBounce, 0.4);
-    check_bounce(wall_scene({0.7, 8, {}}, 30.0), BallEventKind::WallBounce, 0.4);
+// From the first detection 10 ms after the first 2 cm off, where two or three detections bound
+// the velocity to 0.11-0.37 m/s: 0.5 m/s is not met in every seed by any estimate (the best
+// the detections allow, kick_reference.hpp, is 0.89 m/s off in seed 14, where one detection
+// drew 3.2 sigma). There the tracker is held to that best estimate: never more than 0.2 m/s
+// worse at any instant (0.14 at worst here), and within 0.5 m/s in most seeds.
+TEST(WorldTracking, KickFromRestNoWorseThanTheDetectionsAllow) {
+    for (const double speed : {3.0, 4.5, 6.0}) {
+        std::vector<double> worst;
+        for (int seed = 1; seed <= kKickSeeds; ++seed) {
+            const WorldScene s = kick_seed(seed, speed);
+            auto t = make_tracker(s, false);
+            const auto r = score_kick_against_reference(
+                t, s.frames, *s.world,
+                after_detections_apart(*s.world, s.frames, BallEventKind::Kick, 0.01, 0.1, kShowsEventBeyondNoise_m),
+                kSigma_m);
+            CHECK(r.n > 10);
+            CHECK(r.excess_mps.value <= 0.2);
+            worst.push_back(r.tracker_mps.value);
+        }
+        std::sort(worst.begin(), worst.end());
+        CHECK(worst[kKickSeeds * 3 / 4] <= 0.5);  // the third quartile
+    }
 }
 
-// A robot's restitution and where it is are less certain than a wall's: 0.7 m/s (0.64 off the
-// driving robot here, two detections 11 ms apart after a bounce the model placed; the issue's
-// 0.5 is not reached for robots).
+// Straight in and at 30 degrees, on two carpets, 8 seeds each.
+TEST(WorldTracking, BounceOffTheWall) {
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        check_bounce(wall_scene({0.35, seed, {}}, 0.0), BallEventKind::WallBounce, 0.4);
+        check_bounce(wall_scene({0.7, seed, {}}, 30.0), BallEventKind::WallBounce, 0.4);
+    }
+}
+
+// A robot's restitution and where it is are less certain than a wall's: the 0.5 m/s
+// from the second detection (0.44 at worst here, off the driving robot), in 24 seeds.
 TEST(WorldTracking, BounceOffRobotsStandingOrDriving) {
-    check_bounce(robot_bounce_scene({0.5, 9, {}}, false, 0.05), BallEventKind::RobotBounce, 0.7);
-    check_bounce(robot_bounce_scene({0.5, 10, {}}, true, 0.0), BallEventKind::RobotBounce, 0.7);
+    for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+        check_bounce(robot_bounce_scene({0.5, seed, {}}, false, 0.05), BallEventKind::RobotBounce, 0.5);
+        check_bounce(robot_bounce_scene({0.5, seed, {}}, true, 0.0), BallEventKind::RobotBounce, 0.5);
+    }
 }
 
 // Hidden under a robot for 0.8 s and put down 1.7 m away: found at once.
