@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "rd/tracker/kick_fit.hpp"
-
 namespace rd::tracker {
 
 namespace {
@@ -14,10 +12,11 @@ constexpr double kAtRest_mps = 0.2;        // slower than this before a jump: ki
 constexpr double kPriorDecelSigma = 0.3;   // how little we know the carpet without a model
 constexpr double kModelDecelSigma = 0.05;  // ... with the vision's ball model
 constexpr double kSlidePriorSigma = 1.0;
-constexpr double kKickConeTan = 0.577;       // tan 30 deg: a kick's direction, roughly the robot's facing
-constexpr double kKickHintSigma = 2.0;       // a jump away from a robot this large may be its kick
-constexpr double kKickHeightSigma_m = 0.05;  // a chip's height at its first detection
-constexpr double kFitChi2PerDof = 4.0;       // a flight that fits worse than this is none
+constexpr double kKickConeTan = 0.577;          // tan 30 deg: a kick's direction, roughly the robot's facing
+constexpr double kKickHintSigma = 2.0;          // a jump away from a robot this large may be its kick
+constexpr double kKickHeadingSigma_rad = 0.05;  // a kicker drives the ball along the heading, within 3 deg
+constexpr double kKickHeightSigma_m = 0.05;     // a chip's height at its first detection
+constexpr double kFitChi2PerDof = 4.0;          // a flight that fits worse than this is none
 constexpr double kOutlierSigmas = 4.0;
 constexpr int kMaxHopsPerFrame = 8;
 constexpr double kRefitSpan_s = 0.04;      // the kick refitted over its first detections,
@@ -109,6 +108,20 @@ BallTracker::KickLook BallTracker::kick_look(const Track& track, const Eigen::Ve
     return KickLook::No;
 }
 
+std::optional<KickDirection> BallTracker::kicker_heading(const Track& track) const {
+    const Eigen::Vector2d ball = track.filter.pos_m();
+    for (const Obstacle& o : robots_) {
+        const Eigen::Vector2d out = ball - o.pos_m;
+        if (!o.heading_rad || out.norm() >= o.radius_m + ball_radius_m_ + config_.kick_reach_m) continue;
+        const Eigen::Vector2d facing(std::cos(*o.heading_rad), std::sin(*o.heading_rad));
+        // In front of it, where its kicker is: not beside or behind it.
+        const double along = out.dot(facing);
+        if (along <= 0.0 || std::abs(out.x() * facing.y() - out.y() * facing.x()) > kKickConeTan * along) continue;
+        return KickDirection{facing, kKickHeadingSigma_rad};
+    }
+    return std::nullopt;
+}
+
 void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown, bool kick) {
     // A new ball: what follows may be a chip (a kick from rest: see process_ground).
     if (!main_) {
@@ -154,7 +167,10 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown, bool
     if (main_ && main_->filter.vel_mps().norm() < kAtRest_mps && jump > 2.0 * sp && k.vel_mps.norm() > 0.0) {
         // A jump away from the robot, or with none near, begins a kick to fit; one along the
         // robot is more likely noise there, or its dribbler.
-        if (kick) challenger_->kick = kick_ = ++kicks_;
+        if (kick) {
+            challenger_->kick = kick_ = ++kicks_;
+            kick_heading_ = kicker_heading(*main_);
+        }
         const Eigen::Vector2d u = k.vel_mps.normalized();
         const double across = speed_sigma * std::min(1.0, 2.0 * sp / jump) + 0.1;
         challenger_->filter.set_velocity_covariance(u * u.transpose() * (along_sigma * along_sigma) +
@@ -240,9 +256,9 @@ void BallTracker::refit_kick() {
     const double sp = config_.meas_sigma_m;
     Eigen::Matrix2d vel_cov;
     double t_fit = 0.0;
-    const auto kick =
-        kicked ? fit_kick(rest_seen_, since_kick_, learnt_slide_decel_, config_.meas_sigma_m, kMaxKickSpeed_mps)
-               : std::nullopt;
+    const auto kick = kicked ? fit_kick(rest_seen_, since_kick_, learnt_slide_decel_, config_.meas_sigma_m,
+                                        kMaxKickSpeed_mps, kick_heading_)
+                             : std::nullopt;
     // Until a second instant tells the speed the challenger keeps its own prior (the jump over
     // the time since the ball was last seen lying). A slow first fit does not end the kick:
     // its first two instants can lie so close to the kick that the fit sees no speed yet

@@ -96,7 +96,7 @@ TEST(BallMotion, BouncesOffAMovingRobot) {
     p.roll_decel_mps2 = 0.0;
     p.slide_decel_mps2 = 0.0;  // the speed just after the bounce, kept
     p.robot_restitution = 0.5;
-    const Obstacle robot{{1.0, 0.0}, {-1.0, 0.0}, 0.09, 0.0};
+    const Obstacle robot{{1.0, 0.0}, {-1.0, 0.0}, 0.09, 0.0, std::nullopt};
     const auto b = propagate({{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}}, 0.0, 0.6, p, {}, std::span(&robot, 1));
     // Closing at 2 m/s from 1 - 0.1115 m: contact after 0.444 s; relative speed after -1 m/s.
     DOUBLES_EQUAL(-1.0 - 0.5 * 2.0, b.vel_mps.x(), 1e-9);

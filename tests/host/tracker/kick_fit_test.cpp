@@ -96,3 +96,29 @@ TEST(KickFit, NoRestNoKick) {
     const auto f = fit_kick(rolling, moved, kDecel, kSigma, 6.5);
     CHECK(!f || f->chi2 > 4.0 * f->dof);
 }
+
+// Along the kicker's heading: the speed across it is known far better than two or three
+// detections near the rest point tell it (over 30 noise draws, RMS across the true line);
+// a heading the detections contradict (a ball pushed off sideways) is not used.
+TEST(KickFit, AlongTheKickersHeading) {
+    double free_sq = 0.0;
+    double heading_sq = 0.0;
+    const Eigen::Vector2d across(-kDir.y(), kDir.x());
+    constexpr int kDraws = 30;
+    for (std::uint64_t seed = 1; seed <= kDraws; ++seed) {
+        const auto rest = seen(kRestTimes, 4.0, seed);
+        const auto moved = seen({0.1080, 0.1125, 0.1247}, 4.0, seed + 100);
+        const auto free = fit_kick(rest, moved, kDecel, kSigma, 6.5);
+        const auto along = fit_kick(rest, moved, kDecel, kSigma, 6.5, KickDirection{kDir, 0.02});
+        CHECK(free.has_value());
+        CHECK(along.has_value());
+        free_sq += std::pow(free->vel_mps.dot(across), 2);
+        heading_sq += std::pow(along->vel_mps.dot(across), 2);
+        CHECK(along->cross_sigma_mps < free->cross_sigma_mps);
+        const auto sideways = fit_kick(rest, moved, kDecel, kSigma, 6.5, KickDirection{across, 0.02});
+        CHECK(sideways.has_value());
+        CHECK((sideways->vel_mps - free->vel_mps).norm() < 1e-9);
+    }
+    CHECK(std::sqrt(heading_sq / kDraws) <= 0.5 * std::sqrt(free_sq / kDraws));
+    CHECK(std::sqrt(heading_sq / kDraws) <= 0.1);
+}

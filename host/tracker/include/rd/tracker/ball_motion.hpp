@@ -6,6 +6,7 @@
 // at k_switch times the kick speed (5/7 for a solid sphere). Off walls and robots it
 // bounces with restitution; the bounce leaves its spin as it was, so it slides again.
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 
 namespace rd::tracker {
@@ -37,12 +38,14 @@ struct Walls {
     double goal_back_x_m = 0.0;
 };
 
-// A robot, at pos_m at time t_s, driving on at vel_mps.
+// A robot, at pos_m at time t_s, driving on at vel_mps; facing heading_rad when known (its
+// kicker drives the ball that way).
 struct Obstacle {
     Eigen::Vector2d pos_m{0.0, 0.0};
     Eigen::Vector2d vel_mps{0.0, 0.0};
     double radius_m = 0.09;
     double t_s = 0.0;
+    std::optional<double> heading_rad;
 };
 
 struct MotionReport {

@@ -21,6 +21,8 @@
 // the last detection that showed it lying to this one, up to the fastest kick): until the
 // next detection, which may be 12 ms away, it errs least that way.
 //
+// A kick from the robot the ball lay at is fitted along that robot's heading (kick_fit.hpp).
+//
 // The decelerations the filters learn outlive the tracks: the carpet stays the same.
 //
 // A kick from rest (kick_fit.hpp): for its first 40 ms the kick's track is the fit of a
@@ -40,6 +42,7 @@
 #include "rd/tracker/ball_filter.hpp"
 #include "rd/tracker/ball_flight.hpp"
 #include "rd/tracker/estimates.hpp"
+#include "rd/tracker/kick_fit.hpp"
 #include "rd/vision/types.hpp"
 
 namespace rd::tracker {
@@ -82,6 +85,8 @@ class BallTracker {
     // A ball at rest at a robot: a jump away from the robot looks like its kick.
     enum class KickLook : std::uint8_t { No, Near, Away };
     [[nodiscard]] KickLook kick_look(const Track& track, const Eigen::Vector2d& z) const;
+    // The heading of the robot the ball lies in front of, if one does.
+    [[nodiscard]] std::optional<KickDirection> kicker_heading(const Track& track) const;
     // Where the ball lay, and the least speed a kick from there to z at t can have had.
     [[nodiscard]] Eigen::Vector2d rest_m() const;
     [[nodiscard]] double kick_speed_bound(const Eigen::Vector2d& z, double t) const;
@@ -115,10 +120,11 @@ class BallTracker {
     std::optional<Track> challenger_;
     std::optional<Flight> flight_;
     std::vector<SeenBall> since_kick_;
-    std::vector<SeenBall> rest_seen_;  // the last kRestSpan_s of the ball at rest
-    bool resting_ = false;             // this frame's detection was of a ball lying still
-    bool from_rest_ = false;           // since_kick_ follows a ball that lay still (not a new ball)
-    std::uint64_t kick_ = 0;           // ... and a jump away from where it lay began this kick (0: none)
+    std::vector<SeenBall> rest_seen_;            // the last kRestSpan_s of the ball at rest
+    bool resting_ = false;                       // this frame's detection was of a ball lying still
+    bool from_rest_ = false;                     // since_kick_ follows a ball that lay still (not a new ball)
+    std::uint64_t kick_ = 0;                     // ... and a jump away from where it lay began this kick (0: none)
+    std::optional<KickDirection> kick_heading_;  // ... from this robot's kicker
     std::uint64_t kicks_ = 0;
     std::array<std::optional<Eigen::Vector3d>, vision::kMaxCameraId + 1> cameras_;
     double learnt_roll_decel_;

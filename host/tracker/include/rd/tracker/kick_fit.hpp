@@ -12,6 +12,12 @@
 // faster than max_speed is not: with a detection of the ball at rest that noise put a few
 // mm forward the best alone can be far off); the estimate is the middle of the speeds they
 // imply, a quarter of their spread its standard deviation.
+//
+// A robot's kicker drives the ball along the robot's heading: given that direction (and how
+// well it is known), the ball is taken to leave along it, its speed across it a prior of
+// zero with sigma_rad times the speed along; the detections alone then need not tell the
+// line, which two or three noisy ones near the rest point tell badly. A direction the
+// detections clearly contradict (a push off the dribbler sideways) is not used.
 #include <Eigen/Core>
 #include <optional>
 #include <span>
@@ -33,9 +39,15 @@ struct KickFit {
     int dof = 0;
 };
 
+struct KickDirection {
+    Eigen::Vector2d unit{1.0, 0.0};
+    double sigma_rad = 0.05;
+};
+
 // rest: detections of the ball lying still (at least 2); moved: the ones since it moved
 // (at two instants at least). Nullopt when no kick from rest fits at all.
 [[nodiscard]] std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const SeenBall> moved,
-                                              double decel_mps2, double sigma_m, double max_speed_mps);
+                                              double decel_mps2, double sigma_m, double max_speed_mps,
+                                              const std::optional<KickDirection>& direction = std::nullopt);
 
 }  // namespace rd::tracker
