@@ -10,10 +10,13 @@ namespace rd::testkit {
 
 namespace {
 
-constexpr double kStep_s = 1e-4;     // the kick instant's grid
-constexpr double kRestSpan_s = 0.1;  // detections of the ball lying still before the kick
+constexpr double kCoarseStep_s = 5e-4;  // the kick instant's grid: first everywhere,
+constexpr double kStep_s = 1e-4;        // ... then around the best of those
+constexpr double kAround_s = 0.01;      // (where the kick lies within a millisecond or two)
+constexpr double kRestSpan_s = 0.1;     // detections of the ball lying still before the kick
 
 struct Trial {
+    double t_kick = 0.0;
     Eigen::Vector2d vel_mps;  // at t_s
     double chi2 = 0.0;
     double det = 0.0;  // of the normal equations: the flat priors' marginal weight
@@ -36,6 +39,7 @@ std::optional<Trial> solve(std::span<const TimedDetection> d, double t_kick, dou
     const Eigen::Vector2d v0 = x.row(1).transpose();
     if (v0.dot(u) <= 0.0 || v0.norm() > kMaxKickSpeed_mps) return std::nullopt;
     Trial t;
+    t.t_kick = t_kick;
     for (const TimedDetection& s : d) {
         const double tau = std::max(0.0, s.t_s - t_kick);
         t.chi2 += (p0 + v0 * tau - 0.5 * decel * u * tau * tau - s.z_m).squaredNorm();
@@ -57,17 +61,20 @@ std::optional<Eigen::Vector2d> reference_kick_velocity(std::span<const TimedDete
     // The line: from the first detection to the last, then along the best fit's velocity.
     Eigen::Vector2d u = (last.z_m - first.z_m).normalized();
     std::vector<Trial> trials;
-    for (int pass = 0; pass < 2; ++pass) {
+    const auto search = [&](double from, double to, double step) {
         trials.clear();
-        for (double t_kick = first.t_s; t_kick <= last.t_s; t_kick += kStep_s) {
+        for (double t_kick = from; t_kick <= to; t_kick += step) {
             if (const auto t = solve(d, t_kick, t_s, u, decel_mps2)) trials.push_back(*t);
         }
-        if (trials.empty()) return std::nullopt;
-        const auto best = std::min_element(trials.begin(), trials.end(),
-                                           [](const Trial& a, const Trial& b) { return a.chi2 < b.chi2; });
-        if (best->vel_mps.norm() <= 0.0) return std::nullopt;
-        u = best->vel_mps.normalized();
-    }
+        return std::min_element(trials.begin(), trials.end(),
+                                [](const Trial& a, const Trial& b) { return a.chi2 < b.chi2; });
+    };
+    const auto coarse = search(first.t_s, last.t_s, kCoarseStep_s);
+    if (trials.empty() || coarse->vel_mps.norm() <= 0.0) return std::nullopt;
+    u = coarse->vel_mps.normalized();
+    const double t_best = coarse->t_kick;
+    search(std::max(first.t_s, t_best - kAround_s), std::min(last.t_s, t_best + kAround_s), kStep_s);
+    if (trials.empty()) return std::nullopt;
     double chi2_min = std::numeric_limits<double>::infinity();
     for (const Trial& t : trials) chi2_min = std::min(chi2_min, t.chi2);
     double weights = 0.0;

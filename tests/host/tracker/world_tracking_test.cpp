@@ -78,7 +78,7 @@ TEST(WorldTracking, KickFromRestSlidesThenRolls) {
 // Kicks of 3, 4.5 and 6 m/s in 24 seeds (the noise, the cameras' jitter, the kick at 8
 // instants over a frame period), counted from the frame that brings what shows the kick (no
 // tracker can know of it sooner). The position within the 30 mm from the first
-// detection 2 cm off where the ball lay (beyond the noise: world_scoring.hpp; 22.7 mm at worst
+// detection 2 cm off where the ball lay (beyond the noise: world_scoring.hpp; 20.6 mm at worst
 // here). The velocity within the 0.5 m/s from the frame with which the detections
 // since the kick bound it to a third of that (after_velocity_bound: the Cramer-Rao bound from
 // their times alone; 0.40 m/s at worst here): before, the noise drawn decides, not the tracker
