@@ -442,6 +442,13 @@ std::optional<Eigen::Vector2d> BallTracker::process_ground(const vision::Detecti
     if (challenger_) {
         const auto [z, d] = nearest(*challenger_);
         if (d <= challenger_->filter.gate_m(t, config_)) {
+            // A challenger at a robot whose first jump did not point away from it (noise can turn
+            // a small one sideways) is its kick once a detection shows the ball leaving it.
+            if (challenger_->kick == 0 && !challenger_->shown && main_ &&
+                kick_look(*main_, z->pos_m) == KickLook::Away) {
+                challenger_->kick = kick_ = ++kicks_;
+                kick_heading_ = kicker_heading(*main_);
+            }
             fuse(*challenger_, z->pos_m, t);
             challenger_->shown = true;
             // Born from two detections; a track's replacement needs confirm_updates more.

@@ -1,7 +1,9 @@
 // The ball model (slide, switch, roll, bounces) by hand, and the track's logic: birth,
 // outliers, kicks followed at once, a near outlier costing one frame, death. Accuracy
 // against an independent truth is in world_tracking_test.cpp.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "rd/tracker/ball_flight.hpp"
 #include "rd/tracker/ball_motion.hpp"
@@ -167,6 +169,48 @@ TEST(BallTracker, KickIsFollowedAtOnce) {
         if (seen >= 3) CHECK(vel < 0.5);
     }
     LONGS_EQUAL(1, tracker.ball_stats().challenges - 1);  // the birth, and the kick
+}
+
+// A kick whose first detection noise put sideways (not away from the robot: a hidden
+// challenger, no kick) is the robot's kick once the next detection shows the ball leaving
+// it: fitted along its heading, not along the line through that first detection.
+TEST(BallTracker, AKickWhoseFirstJumpLookedSidewaysIsStillTheRobotsKick) {
+    BallTracker tracker{BallConfig{}};
+    const Obstacle robot{{0.0, 0.0}, {0.0, 0.0}, 0.09, 0.0, 0.0};  // facing +x
+    const Eigen::Vector2d rest(0.09 + 0.0215 + 0.002, 0.0);
+    constexpr double kSpeed = 3.0;
+    constexpr double kSlide = 3.4;
+    constexpr double kKick_s = 0.5021;
+    const auto at = [&](double t) {
+        const double tau = std::max(0.0, t - kKick_s);
+        return Eigen::Vector2d(rest + Eigen::Vector2d(kSpeed * tau - 0.5 * kSlide * tau * tau, 0.0));
+    };
+    std::vector<std::pair<double, Eigen::Vector2d>> seen;  // two cameras, 4.1 ms apart at 60 Hz
+    for (int k = 0; k < 36; ++k) {
+        for (const double phase : {0.0, 0.0041}) {
+            const double t = k / 60.0 + phase;
+            const double wobble = (k % 2 == 0 ? 1.0 : -1.0) * 0.001;
+            seen.emplace_back(t, at(t) + Eigen::Vector2d(wobble, -wobble));
+        }
+    }
+    // The first detection after the kick (6 mm along): 10 mm sideways.
+    const auto first = std::find_if(seen.begin(), seen.end(), [](const auto& s) { return s.first > kKick_s; });
+    first->second = at(first->first) + Eigen::Vector2d(0.0, 0.010);
+    std::uint32_t frame_number = 0;
+    double vy_after_three = 1.0;
+    int moved = 0;
+    for (const auto& [t, z] : seen) {
+        vision::DetectionFrame f;
+        f.frame_number = frame_number++;
+        f.t_capture_s = t;
+        f.balls = {{z, 0.9}};
+        Obstacle o = robot;
+        o.t_s = t;
+        tracker.process(f, std::span(&o, 1));
+        if (t > kKick_s && ++moved == 3) vy_after_three = tracker.estimate(t)->vel_mps.y();
+    }
+    CHECK(std::abs(vy_after_three) < 0.1);
+    CHECK(std::abs(tracker.estimate(seen.back().first)->vel_mps.y()) < 0.05);
 }
 
 namespace {
