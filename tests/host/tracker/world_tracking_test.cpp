@@ -118,7 +118,7 @@ TEST(WorldTracking, KickFromRestOnceTheCamerasShowIt) {
 // the velocity to 0.11-0.37 m/s: 0.5 m/s is not met in every seed by any estimate (the best
 // the detections allow, kick_reference.hpp, is 0.89 m/s off in seed 14, where one detection
 // drew 3.2 sigma). There the tracker is held to that best estimate: never more than 0.2 m/s
-// worse at any instant (0.14 at worst here), and within 0.5 m/s in most seeds.
+// worse at any instant (0.13 at worst here), and within 0.5 m/s in most seeds.
 TEST(WorldTracking, KickFromRestNoWorseThanTheDetectionsAllow) {
     for (const double speed : {3.0, 4.5, 6.0}) {
         std::vector<double> worst;
