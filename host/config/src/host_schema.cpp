@@ -59,8 +59,8 @@ std::size_t members(BallConfig& c) {
     return 34;
 }
 std::size_t members(tracker::RobotConfig& c) {
-    [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m] = c;
-    return 12;
+    [[maybe_unused]] auto& [a, b, d, e, f, g, h, i, j, k, l, m, n] = c;
+    return 13;
 }
 std::size_t members(LatencyConfig& c) {
     [[maybe_unused]] auto& [a, b, d, e] = c;
@@ -238,6 +238,8 @@ Section<HostConfig> robot_tracker_section() {
                                           "the birth's detections span at least this"),
             B::real<&R::birth_window_s>("birth_window_s", "s", kPositive, "older birth candidates are forgotten"),
             B::real<&R::timeout_s>("timeout_s", "s", kPositive, "unseen for this long: the track dies"),
+            B::real<&R::center_to_dribbler_m>("center_to_dribbler_m", "m", {0.0, 0.2},
+                                              "the ball bounces off the robot's flat front this far from its centre"),
         }};
 }
 

@@ -74,15 +74,14 @@ bool robots_bounce(BallKinematics& b, double t_s, std::span<const Obstacle> obst
     bool bounced = false;
     for (const Obstacle& o : obstacles) {
         const Eigen::Vector2d at = o.pos_m + o.vel_mps * (t_s - o.t_s);
-        const Eigen::Vector2d d = b.pos_m - at;
-        const double dist = d.norm();
-        const double reach = o.radius_m + p.radius_m;
-        if (dist >= reach || dist < 1e-9) continue;
-        const Eigen::Vector2d n = d / dist;
+        if ((b.pos_m - at).norm() < 1e-9) continue;
+        const OutlineGap contact = outline_gap(o, at, b.pos_m);
+        if (contact.gap_m >= p.radius_m) continue;
+        const Eigen::Vector2d n = contact.normal;
         const double in = -(b.vel_mps - o.vel_mps).dot(n);
         if (in <= 0.0) continue;
         reflect(b, n, o.vel_mps, p.robot_restitution);
-        b.pos_m = at + n * reach;
+        b.pos_m += n * (p.radius_m - contact.gap_m);
         report.bounce_normal = n;
         report.bounce_in_mps = in;
         bounced = true;
@@ -91,6 +90,27 @@ bool robots_bounce(BallKinematics& b, double t_s, std::span<const Obstacle> obst
 }
 
 }  // namespace
+
+OutlineGap outline_gap(const Obstacle& robot, const Eigen::Vector2d& robot_at, const Eigen::Vector2d& point_m) {
+    const Eigen::Vector2d d = point_m - robot_at;
+    const double dist = d.norm();
+    const OutlineGap round{dist - robot.radius_m, dist > 0.0 ? (d / dist).eval() : Eigen::Vector2d::UnitX().eval()};
+    if (!robot.heading_rad || !robot.front_m || *robot.front_m >= robot.radius_m) return round;
+    const double front = std::max(0.0, *robot.front_m);
+    const Eigen::Vector2d facing(std::cos(*robot.heading_rad), std::sin(*robot.heading_rad));
+    const OutlineGap flat{d.dot(facing) - front, facing};
+    // Inside both the circle and the front's half-plane: out the shallower way.
+    if (round.gap_m <= 0.0 && flat.gap_m <= 0.0) return round.gap_m > flat.gap_m ? round : flat;
+    const Eigen::Vector2d side(-facing.y(), facing.x());
+    const double across = d.dot(side);
+    const double half_chord = std::sqrt(robot.radius_m * robot.radius_m - front * front);
+    if (flat.gap_m > 0.0 && std::abs(across) <= half_chord) return flat;
+    // Nearest the arc, unless that point of the circle is cut away: then the front's corner.
+    if (round.normal.dot(facing) * robot.radius_m <= front) return round;
+    const Eigen::Vector2d corner = facing * front + side * std::copysign(half_chord, across);
+    const Eigen::Vector2d off = d - corner;
+    return {off.norm(), off.normalized()};
+}
 
 bool BallKinematics::sliding() const { return (vel_mps - spin_vel_mps).norm() > kRollingSlip_mps; }
 

@@ -135,8 +135,8 @@ void RobotTracker::obstacles(double t_s, double radius_m, std::vector<Obstacle>&
             if (!track.filter || t_s - track.last_seen_s > config_.timeout_s) continue;
             const RobotFilter& f = *track.filter;
             const double dt = t_s - f.time_s();
-            out.push_back(
-                {f.pos_m() + f.vel_mps() * dt, f.vel_mps(), radius_m, t_s, f.theta_rad() + f.omega_radps() * dt});
+            out.push_back({f.pos_m() + f.vel_mps() * dt, f.vel_mps(), radius_m, t_s,
+                           f.theta_rad() + f.omega_radps() * dt, config_.center_to_dribbler_m});
         }
     }
 }

@@ -92,7 +92,9 @@ WorldScene vanish_scene(const SceneOptions& o) {
 }
 
 tracker::Tracker make_tracker(const WorldScene& s, bool with_model) {
-    tracker::Tracker t;
+    tracker::TrackerConfig config;
+    config.robot.center_to_dribbler_m = kRobotRadius;
+    tracker::Tracker t(config);
     t.set_geometry(s.field, with_model ? std::optional<vision::BallModels>(s.nominal_model) : std::nullopt);
     return t;
 }

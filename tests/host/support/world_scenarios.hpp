@@ -41,7 +41,7 @@ struct SceneOptions {
 [[nodiscard]] WorldScene vanish_scene(const SceneOptions& o);
 
 // The tracker as the pipeline sets it up: field geometry, and the simulator's ball
-// model when with_model.
+// model when with_model; told that this world's robots are round (no flat front).
 [[nodiscard]] tracker::Tracker make_tracker(const WorldScene& s, bool with_model);
 
 struct RobotScene {

@@ -3,6 +3,7 @@
 // against an independent truth is in world_tracking_test.cpp.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "rd/tracker/ball_flight.hpp"
@@ -98,7 +99,7 @@ TEST(BallMotion, BouncesOffAMovingRobot) {
     p.roll_decel_mps2 = 0.0;
     p.slide_decel_mps2 = 0.0;  // the speed just after the bounce, kept
     p.robot_restitution = 0.5;
-    const Obstacle robot{{1.0, 0.0}, {-1.0, 0.0}, 0.09, 0.0, std::nullopt};
+    const Obstacle robot{{1.0, 0.0}, {-1.0, 0.0}, 0.09, 0.0, std::nullopt, std::nullopt};
     const auto b = propagate({{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}}, 0.0, 0.6, p, {}, std::span(&robot, 1));
     // Closing at 2 m/s from 1 - 0.1115 m: contact after 0.444 s; relative speed after -1 m/s.
     DOUBLES_EQUAL(-1.0 - 0.5 * 2.0, b.vel_mps.x(), 1e-9);
@@ -107,7 +108,102 @@ TEST(BallMotion, BouncesOffAMovingRobot) {
     CHECK(b.pos_m.x() < 1.0 - 1.0 * 0.6 - 0.09);  // ahead of the robot, going back faster than it
 }
 
+// A ball lying 2 mm in front of a robot's flat front is outside the robot, though inside its
+// circle: a robot creeping at it (its estimate's noise) does not throw it out to the circle.
+TEST(BallMotion, ABallAtTheFlatFrontIsOutsideTheRobot) {
+    BallParams p;
+    constexpr double kFront = 0.0633;
+    Obstacle robot{{0.0, 0.0}, {0.03, 0.0}, 0.09, 0.0, 0.0, kFront};  // facing +x, creeping at the ball
+    const BallKinematics lying{{kFront + p.radius_m + 0.002, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+    MotionReport report;
+    const auto b = propagate(lying, 0.0, 0.017, p, {}, std::span(&robot, 1), &report);
+    CHECK_FALSE(report.bounced);
+    DOUBLES_EQUAL(0.0, (b.pos_m - lying.pos_m).norm(), 1e-12);
+    // The same robot taken as round: the ball is 25 mm inside it and thrown out.
+    robot.front_m.reset();
+    const auto round = propagate(lying, 0.0, 0.017, p, {}, std::span(&robot, 1), &report);
+    CHECK(report.bounced);
+    CHECK(round.pos_m.x() > 0.09 + p.radius_m);
+}
+
+// The outline: the front face (its normal the heading), the circle beside and behind it,
+// the front's corners between.
+TEST(BallMotion, TheRobotsOutlineIsACircleCutByItsFront) {
+    const Obstacle robot{{1.0, 2.0}, {0.0, 0.0}, 0.09, 0.0, 0.5 * std::numbers::pi, 0.06};  // facing +y
+    const Eigen::Vector2d at = robot.pos_m;
+    const OutlineGap front = outline_gap(robot, at, at + Eigen::Vector2d(0.01, 0.08));
+    DOUBLES_EQUAL(0.02, front.gap_m, 1e-12);
+    DOUBLES_EQUAL(1.0, front.normal.y(), 1e-12);
+    const OutlineGap inside = outline_gap(robot, at, at + Eigen::Vector2d(0.0, 0.05));
+    DOUBLES_EQUAL(-0.01, inside.gap_m, 1e-12);  // out through the front, the shallower way
+    DOUBLES_EQUAL(1.0, inside.normal.y(), 1e-12);
+    const OutlineGap behind = outline_gap(robot, at, at + Eigen::Vector2d(0.0, -0.1));
+    DOUBLES_EQUAL(0.01, behind.gap_m, 1e-12);
+    DOUBLES_EQUAL(-1.0, behind.normal.y(), 1e-12);
+    const Eigen::Vector2d corner(std::sqrt(0.09 * 0.09 - 0.06 * 0.06), 0.06);
+    const OutlineGap off_corner = outline_gap(robot, at, at + corner + Eigen::Vector2d(0.0, 0.03));
+    DOUBLES_EQUAL(0.03, off_corner.gap_m, 1e-12);
+    DOUBLES_EQUAL(1.0, off_corner.normal.y(), 1e-12);
+    const OutlineGap diagonal = outline_gap(robot, at, at + corner + Eigen::Vector2d(0.02, 0.02));
+    DOUBLES_EQUAL(std::sqrt(0.0008), diagonal.gap_m, 1e-12);
+    DOUBLES_EQUAL(std::sqrt(0.5), diagonal.normal.x(), 1e-12);
+}
+
 TEST_GROUP(BallTracker){};
+
+namespace {
+
+// A robot at the origin facing +x, its flat front (the simulator's) 63.3 mm ahead, the ball
+// lying 2 mm in front of it until it is kicked along +x at 3 m/s at 1.003 s (sliding at 3 m/s^2).
+constexpr double kFront_m = 0.0633;
+constexpr double kKickAt_s = 1.003;
+Truth kicked_from_the_front(double t) {
+    Truth truth;
+    const double tau = std::max(0.0, t - kKickAt_s);
+    truth.ball_m = Eigen::Vector2d(kFront_m + 0.0215 + 0.002 + 3.0 * tau - 1.5 * tau * tau, 0.0);
+    truth.ball_vel_mps = Eigen::Vector2d(tau > 0.0 ? 3.0 - 3.0 * tau : 0.0, 0.0);
+    truth.robots = {{vision::TeamColor::Blue, 1, {0.0, 0.0}, 0.0}};
+    return truth;
+}
+
+struct FrontKick {
+    double worst_rest_m = 0.0;   // the ball lying, 0.3 s on: worst position error
+    double worst_vel_mps = 0.0;  // from the 2nd detection that shows the kick, 0.1 s long
+};
+
+FrontKick track_front_kick(double center_to_dribbler_m) {
+    testkit::SensorConfig sensor;
+    sensor.seed = 7;
+    const auto ms = testkit::observe(kicked_from_the_front, testkit::single_camera(), sensor, 0.0, 1.2);
+    TrackerConfig config;
+    config.robot.center_to_dribbler_m = center_to_dribbler_m;
+    Tracker tracker(config);
+    FrontKick out;
+    int shown = 0;
+    for (const auto& m : ms) {
+        tracker.process(m.frame);
+        const auto e = tracker.estimates().ball;
+        if (!e) continue;
+        const double t = m.frame.t_capture_s;
+        if (t >= 0.3 && t < kKickAt_s) out.worst_rest_m = std::max(out.worst_rest_m, (e->pos_m - *m.truth.ball_m).norm());
+        if (t > kKickAt_s && ++shown >= 2 && t < kKickAt_s + 0.1)
+            out.worst_vel_mps = std::max(out.worst_vel_mps, (e->vel_mps - *m.truth.ball_vel_mps).norm());
+    }
+    return out;
+}
+
+}  // namespace
+
+// A ball lying against a robot's flat front is not inside the robot: the robot's noisy
+// velocity does not push it about (taken as round, the robot throws it out to its circle's
+// edge, 25 mm: 29.5 mm off), and its kick is followed from the second detection (0.36 m/s
+// off; 0.52 round).
+TEST(BallTracker, ABallAtARobotsFlatFrontStaysPutAndItsKickIsCaught) {
+    const FrontKick flat = track_front_kick(kFront_m);
+    CHECK(flat.worst_rest_m < 0.008);
+    CHECK(flat.worst_vel_mps < 0.5);
+}
+
 
 // Born from two consistent detections; a lone one is not a ball.
 TEST(BallTracker, BornFromTwoDetectionsAndDiesAfterTheTimeout) {
@@ -176,7 +272,7 @@ TEST(BallTracker, KickIsFollowedAtOnce) {
 // it: fitted along its heading, not along the line through that first detection.
 TEST(BallTracker, AKickWhoseFirstJumpLookedSidewaysIsStillTheRobotsKick) {
     BallTracker tracker{BallConfig{}};
-    const Obstacle robot{{0.0, 0.0}, {0.0, 0.0}, 0.09, 0.0, 0.0};  // facing +x
+    const Obstacle robot{{0.0, 0.0}, {0.0, 0.0}, 0.09, 0.0, 0.0, std::nullopt};  // facing +x, round
     const Eigen::Vector2d rest(0.09 + 0.0215 + 0.002, 0.0);
     constexpr double kSpeed = 3.0;
     constexpr double kSlide = 3.4;

@@ -39,14 +39,26 @@ struct Walls {
 };
 
 // A robot, at pos_m at time t_s, driving on at vel_mps; facing heading_rad when known (its
-// kicker drives the ball that way).
+// kicker drives the ball that way). Its outline is a circle cut by its flat front, front_m
+// from the centre along the heading, where the dribbler is: a ball in front of the kicker
+// lies inside the circle. Without a heading or a front it is round.
 struct Obstacle {
     Eigen::Vector2d pos_m{0.0, 0.0};
     Eigen::Vector2d vel_mps{0.0, 0.0};
     double radius_m = 0.09;
     double t_s = 0.0;
     std::optional<double> heading_rad;
+    std::optional<double> front_m;
 };
+
+// How far a point is outside a robot's outline (negative: inside), and the outline's normal
+// (unit, outwards) where the point is nearest: where a ball touching it is pushed out.
+struct OutlineGap {
+    double gap_m = 0.0;
+    Eigen::Vector2d normal{1.0, 0.0};
+};
+[[nodiscard]] OutlineGap outline_gap(const Obstacle& robot, const Eigen::Vector2d& robot_at,
+                                     const Eigen::Vector2d& point_m);
 
 struct MotionReport {
     bool bounced = false;

@@ -58,6 +58,10 @@ struct RobotConfig {
     double birth_min_span_s = 0.02;
     double birth_window_s = 0.2;
     double timeout_s = 0.5;  // unseen for this long: the track dies
+    // The ball bounces off a robot's outline: its circle (the geometry's robot radius) cut by
+    // the flat front this far from the centre along its heading, where a ball at the dribbler
+    // touches (the kick bar's plane: the paper's robot, as the simulator builds it).
+    double center_to_dribbler_m = 0.0633;
 };
 
 // Latency compensation: the world is predicted to the moment the next command takes
