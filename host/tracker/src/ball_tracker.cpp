@@ -25,6 +25,7 @@ constexpr double kRestSpan_s = 0.1;        // the detections of a ball at rest k
 constexpr std::size_t kMaxRestSeen = 12;
 constexpr double kMinSpeedSigma = 0.1;
 constexpr double kMaxKickSpeed_mps = 6.5;  // the rules' limit: a kick from rest is taken to be no faster
+constexpr double kSameInstant_s = 1e-3;    // cameras exposing together see one instant
 
 }  // namespace
 
@@ -120,6 +121,18 @@ std::optional<KickDirection> BallTracker::kicker_heading(const Track& track) con
         return KickDirection{facing, kKickHeadingSigma_rad};
     }
     return std::nullopt;
+}
+
+bool BallTracker::kick_sees(const Eigen::Vector2d& z, double t) const {
+    if (!main_ || !challenger_ || challenger_->kick == 0) return false;
+    // A kick not shown yet (a small first jump) only by another camera's view of that same
+    // instant that jumps away as well: a ball lying is not drawn into it by noise.
+    if (!challenger_->shown &&
+        (t - challenger_->last_seen_s > kSameInstant_s || kick_look(*main_, z) != KickLook::Away ||
+         main_->filter.innovation_m(z, t) <= main_->filter.sigmas_m(t, config_, kKickHintSigma)))
+        return false;
+    const double to_kick = challenger_->filter.innovation_m(z, t) / challenger_->filter.sigmas_m(t, config_, 1.0);
+    return to_kick < main_->filter.innovation_m(z, t) / main_->filter.sigmas_m(t, config_, 1.0);
 }
 
 void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown, bool kick) {
@@ -269,6 +282,12 @@ void BallTracker::refit_kick() {
         t_fit = kick->t_s;
         const Eigen::Vector2d u =
             kick->vel_mps.norm() > 0.0 ? kick->vel_mps.normalized().eval() : Eigen::Vector2d::UnitX().eval();
+        // Kicked without spin at the fitted instant: the friction has spun it up since, as the
+        // filter's model would have (the challenger's spin began at its first detection,
+        // later: its switch to rolling came too late).
+        const double slowed =
+            std::min(learnt_slide_decel_ * std::max(0.0, kick->t_s - kick->t_kick_s), kick->vel_mps.norm());
+        k.spin_vel_mps = u * (slowed * config_.k_switch / (1.0 - config_.k_switch));
         const double along = std::max(kMinSpeedSigma, kick->speed_sigma_mps);
         const double across = std::max(kMinSpeedSigma, kick->cross_sigma_mps);
         vel_cov =
@@ -408,7 +427,7 @@ std::optional<Eigen::Vector2d> BallTracker::process_ground(const vision::Detecti
     };
     if (main_) {
         const auto [z, d] = nearest(*main_);
-        if (d <= main_->filter.gate_m(t, config_)) {
+        if (d <= main_->filter.gate_m(t, config_) && !kick_sees(z->pos_m, t)) {
             const KickLook look = kick_look(*main_, z->pos_m);
             const bool beyond = d > main_->filter.sigmas_m(t, config_, config_.kick_gate_sigma);
             // A smaller jump away from the robot can be a kick's first instant: followed
@@ -423,6 +442,11 @@ std::optional<Eigen::Vector2d> BallTracker::process_ground(const vision::Detecti
                 // hidden challenger was noise at the robot: what it saw is no kick's.)
                 if ((!challenger_ || (!challenger_->shown && challenger_->kick != 0)) &&
                     main_->filter.vel_mps().norm() < kAtRest_mps) {
+                    // What followed the ball lying and now ends at rest again saw it lying (noise,
+                    // or another camera's first view of a kick its next one did not confirm):
+                    // the kick's fit anchors on it.
+                    if (from_rest_)
+                        for (const SeenBall& s : since_kick_) note_rest(s.seen_m, s.t_s);
                     since_kick_.clear();
                     resting_ = true;
                     from_rest_ = true;

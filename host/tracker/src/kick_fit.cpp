@@ -103,10 +103,17 @@ std::optional<KickFit> fit_kick(std::span<const SeenBall> rest, std::span<const 
         std::all_of(moved.begin(), moved.end(), [&](const SeenBall& s) { return last.t_s - s.t_s < kSameInstant_s; });
     if (one_instant) return std::nullopt;
 
+    // The kick came before the last instant but one, which may follow the first moved one: a
+    // detection taken for a moved one can still show the ball lying (noise put it behind where
+    // it lay; the kick came after it), and a kick time up to then holds it at rest. The last two
+    // instants tell the speed.
+    double t_latest = t_first_moved;
+    for (const SeenBall& s : moved)
+        if (last.t_s - s.t_s >= kSameInstant_s) t_latest = std::max(t_latest, s.t_s);
     std::vector<Trial> trials;
-    const int steps = std::min(kMaxSteps, static_cast<int>((t_first_moved - t_from) / kStep_s));
+    const int steps = std::min(kMaxSteps, static_cast<int>((t_latest - t_from) / kStep_s));
     for (int i = 0; i <= steps; ++i) {
-        auto t = solve(all, t_first_moved - i * kStep_s, u, decel_mps2, across_prior);
+        auto t = solve(all, t_latest - i * kStep_s, u, decel_mps2, across_prior);
         if (!t || t->v0.dot(u) <= 0.0 || t->v0.norm() > max_speed_mps) continue;
         trials.push_back(*t);
     }

@@ -4,14 +4,15 @@
 //     p(t) = p0                                        t <= t_kick
 //     p(t) = p0 + v0 tau - decel u tau^2 / 2           tau = t - t_kick, u = v0 / |v0|
 // For a given t_kick this is linear in (p0, v0) per axis; t_kick is searched between the
-// first detection of the ball at rest and the first moved one, so the detections that still
-// showed it lying (from any camera, by capture time) anchor where it started and those that
-// show it moving say when and how fast. They must show it at two instants at least (one
-// cannot tell a late fast kick from an early slow one, nor a push off the dribbler from a
-// shot). Every kick time whose fit is within two sigmas of the best is admissible (a kick
-// faster than max_speed is not: with a detection of the ball at rest that noise put a few
-// mm forward the best alone can be far off); the estimate is the middle of the speeds they
-// imply, a quarter of their spread its standard deviation.
+// first detection of the ball at rest and the last instant but one of the moved ones (one
+// taken for moved may still show the ball lying: before t_kick the model holds it at rest),
+// so the detections that still showed it lying (from any camera, by capture time) anchor
+// where it started and those that show it moving say when and how fast. They must show it
+// at two instants at least (one cannot tell a late fast kick from an early slow one, nor a
+// push off the dribbler from a shot). Every kick time whose fit is within two sigmas of the
+// best is admissible (a kick faster than max_speed is not: with a detection of the ball at
+// rest that noise put a few mm forward the best alone can be far off); the estimate is the
+// middle of the speeds they imply, a quarter of their spread its standard deviation.
 //
 // A robot's kicker drives the ball along the robot's heading: given that direction (and how
 // well it is known), the ball is taken to leave along it, its speed across it a prior of
