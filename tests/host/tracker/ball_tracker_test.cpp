@@ -185,7 +185,8 @@ FrontKick track_front_kick(double center_to_dribbler_m) {
         const auto e = tracker.estimates().ball;
         if (!e) continue;
         const double t = m.frame.t_capture_s;
-        if (t >= 0.3 && t < kKickAt_s) out.worst_rest_m = std::max(out.worst_rest_m, (e->pos_m - *m.truth.ball_m).norm());
+        if (t >= 0.3 && t < kKickAt_s)
+            out.worst_rest_m = std::max(out.worst_rest_m, (e->pos_m - *m.truth.ball_m).norm());
         if (t > kKickAt_s && ++shown >= 2 && t < kKickAt_s + 0.1)
             out.worst_vel_mps = std::max(out.worst_vel_mps, (e->vel_mps - *m.truth.ball_vel_mps).norm());
     }
@@ -203,7 +204,6 @@ TEST(BallTracker, ABallAtARobotsFlatFrontStaysPutAndItsKickIsCaught) {
     CHECK(flat.worst_rest_m < 0.008);
     CHECK(flat.worst_vel_mps < 0.5);
 }
-
 
 // Born from two consistent detections; a lone one is not a ball.
 TEST(BallTracker, BornFromTwoDetectionsAndDiesAfterTheTimeout) {
@@ -307,6 +307,90 @@ TEST(BallTracker, AKickWhoseFirstJumpLookedSidewaysIsStillTheRobotsKick) {
     }
     CHECK(std::abs(vy_after_three) < 0.1);
     CHECK(std::abs(tracker.estimate(seen.back().first)->vel_mps.y()) < 0.05);
+}
+
+namespace {
+
+// Two cameras exposing together see a ball lying in front of a round robot facing +x, kicked
+// along +x at 3 m/s at kick_s (sliding at 3 m/s^2); at the first frame after the kick camera
+// 0 sees it first_jump_m along, camera 1 that and 3 mm more. The tracker's estimate after each
+// frame from the 2nd after the kick on, against the truth: the worst velocity error.
+double worst_after_two_camera_kick(double kick_s, double first_jump_m) {
+    BallTracker tracker{BallConfig{}};
+    const Obstacle robot{{0.0, 0.0}, {0.0, 0.0}, 0.09, 0.0, 0.0, std::nullopt};
+    const Eigen::Vector2d rest(0.09 + 0.0215 + 0.002, 0.0);
+    const auto truth = [&](double t) {
+        const double tau = std::max(0.0, t - kick_s);
+        return std::pair{Eigen::Vector2d(rest + Eigen::Vector2d(3.0 * tau - 1.5 * tau * tau, 0.0)),
+                         Eigen::Vector2d(tau > 0.0 ? 3.0 - 3.0 * tau : 0.0, 0.0)};
+    };
+    std::uint32_t frame_number = 0;
+    int after = 0;
+    double worst = 0.0;
+    for (int k = 0; k < 90; ++k) {
+        const double t = k / 60.0;
+        if (t > kick_s) ++after;
+        for (std::uint32_t camera = 0; camera < 2; ++camera) {
+            const double wobble = ((k + camera) % 2 == 0 ? 1.0 : -1.0) * 0.001;
+            Eigen::Vector2d z = truth(t).first + Eigen::Vector2d(wobble, -wobble);
+            if (after == 1) z = rest + Eigen::Vector2d(first_jump_m + 0.003 * camera, 0.0);
+            vision::DetectionFrame f;
+            f.frame_number = frame_number++;
+            f.camera_id = camera;
+            f.t_capture_s = t;
+            f.balls = {{z, 0.9}};
+            Obstacle o = robot;
+            o.t_s = t;
+            tracker.process(f, std::span(&o, 1));
+            if (after >= 2 && t < kick_s + 0.1)
+                worst = std::max(worst, (tracker.estimate(t)->vel_mps - truth(t).second).norm());
+        }
+    }
+    return worst;
+}
+
+}  // namespace
+
+// The kick's first instant seen by two cameras: the first a small jump (6.8 mm: a hidden
+// challenger), the second a larger one. The second camera's view is the kick's: taken for the
+// ball lying it started a challenger of no speed and the kick was lost (1.17 m/s off; now
+// under 0.1).
+TEST(BallTracker, AnotherCamerasViewOfAKicksFirstInstantIsTheKicks) {
+    CHECK(worst_after_two_camera_kick(0.497, 0.0068) < 0.3);
+}
+
+// Kicked without spin, the ball slides; the friction spins it up (2.5 times its deceleration
+// for a solid sphere) until it rolls at 5/7 of the kick's speed. The kick fitted 40 ms on
+// carries the spin it has by then, from the fitted kick on (from the challenger's first
+// detection, 14 ms after the kick, it lagged by 0.1 m/s and the switch to rolling came late).
+TEST(BallTracker, AFittedKicksSpinIsWhatTheFrictionGaveItSinceTheKick) {
+    BallTracker tracker{BallConfig{}};
+    const Obstacle robot{{0.0, 0.0}, {0.0, 0.0}, 0.09, 0.0, 0.0, std::nullopt};
+    const Eigen::Vector2d rest(0.09 + 0.0215 + 0.002, 0.0);
+    constexpr double kKick_s = 0.4860;  // 14.7 ms before the next frame
+    const auto at = [&](double t) {
+        const double tau = std::max(0.0, t - kKick_s);
+        return Eigen::Vector2d(rest + Eigen::Vector2d(3.0 * tau - 1.5 * tau * tau, 0.0));
+    };
+    std::uint32_t frame_number = 0;
+    double t_fitted = 0.0;
+    for (int k = 0; k < 34; ++k) {
+        const double t = k / 60.0;
+        const double wobble = (k % 2 == 0 ? 1.0 : -1.0) * 0.001;
+        vision::DetectionFrame f;
+        f.frame_number = frame_number++;
+        f.t_capture_s = t;
+        f.balls = {{at(t) + Eigen::Vector2d(wobble, -wobble), 0.9}};
+        Obstacle o = robot;
+        o.t_s = t;
+        tracker.process(f, std::span(&o, 1));
+        t_fitted = t;
+    }
+    const auto e = tracker.estimate(t_fitted);
+    CHECK(e.has_value());
+    const double tau = t_fitted - kKick_s;
+    DOUBLES_EQUAL(2.5 * 3.0 * tau, e->spin_vel_mps.x(), 0.03);
+    DOUBLES_EQUAL(0.0, e->spin_vel_mps.y(), 0.01);
 }
 
 namespace {

@@ -122,3 +122,23 @@ TEST(KickFit, AlongTheKickersHeading) {
     CHECK(std::sqrt(heading_sq / kDraws) <= 0.5 * std::sqrt(free_sq / kDraws));
     CHECK(std::sqrt(heading_sq / kDraws) <= 0.1);
 }
+
+// The kick came after a detection taken for a moved one: noise put it 8 mm behind where the
+// ball lay (the ball still lying, as the next detections show: kicked 5 ms later). The fit
+// holds it at rest instead of starting the kick before it (an early kick, and too slow).
+TEST(KickFit, ADetectionTakenForMovedMayStillShowTheBallLying) {
+    constexpr double kLate_s = 0.1217;
+    const auto late = [](double t) {
+        const double tau = std::max(0.0, t - kLate_s);
+        return kRest + kDir * (3.0 * tau - 0.5 * kDecel * tau * tau);
+    };
+    std::vector<SeenBall> rest;
+    for (const double t : kRestTimes) rest.push_back({t, late(t), Eigen::Vector3d::Zero()});
+    const std::vector<SeenBall> moved{{0.1167, late(0.1167) - kDir * 0.008, Eigen::Vector3d::Zero()},
+                                      {0.1334, late(0.1334), Eigen::Vector3d::Zero()},
+                                      {0.1501, late(0.1501), Eigen::Vector3d::Zero()}};
+    const auto f = fit_kick(rest, moved, kDecel, kSigma, 6.5);
+    CHECK(f.has_value());
+    CHECK(f->t_kick_s > 0.1167);
+    DOUBLES_EQUAL(3.0 - kDecel * (0.1501 - kLate_s), f->vel_mps.dot(kDir), 0.15);
+}

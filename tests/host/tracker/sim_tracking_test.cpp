@@ -31,9 +31,9 @@ TEST(SimTracking, RollingBeatsTheRawNoise) {
 
 // Kicked from rest at 3 and 6 m/s, at 4 instants across a frame period: within 30 mm all
 // the 100 ms (the simulator's cameras expose together, so no frame comes between the kick
-// and the first that shows it); the velocity within 0.5 m/s from the third frame that shows
-// the kick (33 ms: one frame gives no speed, two give it to 0.2 m/s, one sigma); then slide
-// and roll followed.
+// and the first that shows it); the velocity within 0.4 m/s from the third frame that shows
+// the kick (33 ms: one frame gives no speed, two give it to 0.2 m/s, one sigma; worst of these
+// 0.31); then slide and roll followed.
 TEST(SimTracking, KickFromRest) {
     for (const double speed : {3.0, 6.0}) {
         for (int phase = 0; phase < 4; ++phase) {
@@ -47,13 +47,44 @@ TEST(SimTracking, KickFromRest) {
             auto b = sim_tracker(s);
             const auto seen = score_sim(b, s, sim_after_kick_seen(s, 3));
             CHECK(seen.pos_m.n > 10);
-            CHECK(seen.worst_vel_mps <= 0.5);
+            CHECK(seen.worst_vel_mps <= 0.4);
             auto c = sim_tracker(s);
             const auto later = score_sim(c, s, [t_kick](double t) { return t >= t_kick + 0.1 && t < t_kick + 1.0; });
             CHECK(later.pos_m.value() <= 0.004);
             CHECK(later.vel_mps.value() <= 0.08);
             LONGS_EQUAL(0, c.ball_stats().chips);
         }
+    }
+}
+
+// The sweep tracker_sim_accuracy prints: kicked at 3, 4.5 and 6 m/s at 8 instants across a
+// frame period. The worst velocity from the 2nd frame that shows the kick (0.14/0.20/0.21
+// m/s; the kick's fit had settled at its least speed behind a detection that still showed the
+// ball lying, 0.33/0.51/0.69) and from the 3rd (0.14/0.14/0.16); the RMSE 0.1 to 1 s after
+// (1.70/1.82/2.03 mm, 0.034/0.043/0.046 m/s).
+TEST(SimTracking, KickFromRestAtEightInstantsOfAFramePeriod) {
+    for (const double speed : {3.0, 4.5, 6.0}) {
+        Rmse later_pos;
+        Rmse later_vel;
+        for (int phase = 0; phase < 8; ++phase) {
+            const double t_kick = 1.0 + 0.002 * phase;
+            const SimBallScene s =
+                sim_kick_scene({0.35, 0.003, 20 + static_cast<std::uint64_t>(phase)}, {speed, 0.0, 0.0}, t_kick, 2.2);
+            auto a = sim_tracker(s);
+            CHECK(score_sim(a, s, [t_kick](double t) { return t >= t_kick && t < t_kick + 0.1; }).worst_pos_m <= 0.01);
+            auto b = sim_tracker(s);
+            CHECK(score_sim(b, s, sim_after_kick_seen(s, 2)).worst_vel_mps <= 0.3);
+            auto c = sim_tracker(s);
+            CHECK(score_sim(c, s, sim_after_kick_seen(s, 3)).worst_vel_mps <= 0.25);
+            auto d = sim_tracker(s);
+            const auto later = score_sim(d, s, [t_kick](double t) { return t >= t_kick + 0.1 && t < t_kick + 1.0; });
+            later_pos.sum_sq += later.pos_m.sum_sq;
+            later_pos.n += later.pos_m.n;
+            later_vel.sum_sq += later.vel_mps.sum_sq;
+            later_vel.n += later.vel_mps.n;
+        }
+        CHECK(later_pos.value() <= 0.0025);
+        CHECK(later_vel.value() <= 0.06);
     }
 }
 
