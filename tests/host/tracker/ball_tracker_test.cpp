@@ -331,7 +331,7 @@ double worst_after_two_camera_kick(double kick_s, double first_jump_m) {
         const double t = k / 60.0;
         if (t > kick_s) ++after;
         for (std::uint32_t camera = 0; camera < 2; ++camera) {
-            const double wobble = ((k + camera) % 2 == 0 ? 1.0 : -1.0) * 0.001;
+            const double wobble = ((k + static_cast<int>(camera)) % 2 == 0 ? 1.0 : -1.0) * 0.001;
             Eigen::Vector2d z = truth(t).first + Eigen::Vector2d(wobble, -wobble);
             if (after == 1) z = rest + Eigen::Vector2d(first_jump_m + 0.003 * camera, 0.0);
             vision::DetectionFrame f;
