@@ -25,7 +25,6 @@ constexpr double kRestSpan_s = 0.1;        // the detections of a ball at rest k
 constexpr std::size_t kMaxRestSeen = 12;
 constexpr double kMinSpeedSigma = 0.1;
 constexpr double kMaxKickSpeed_mps = 6.5;  // the rules' limit: a kick from rest is taken to be no faster
-constexpr double kSameInstant_s = 1e-3;    // cameras exposing together see one instant
 
 }  // namespace
 
@@ -124,13 +123,10 @@ std::optional<KickDirection> BallTracker::kicker_heading(const Track& track) con
 }
 
 bool BallTracker::kick_sees(const Eigen::Vector2d& z, double t) const {
-    if (!main_ || !challenger_ || challenger_->kick == 0) return false;
-    // A kick not shown yet (a small first jump) only by another camera's view of that same
-    // instant that jumps away as well: a ball lying is not drawn into it by noise.
-    if (!challenger_->shown &&
-        (t - challenger_->last_seen_s > kSameInstant_s || kick_look(*main_, z) != KickLook::Away ||
-         main_->filter.innovation_m(z, t) <= main_->filter.sigmas_m(t, config_, kKickHintSigma)))
-        return false;
+    // Only a kick shown already: one not shown yet (a small first jump) drew a chip's second
+    // camera, which sees the ball rising elsewhere, into a track on the floor (5 m/s at 63
+    // degrees in tracker_sim_accuracy: the flight never recognised).
+    if (!main_ || !challenger_ || challenger_->kick == 0 || !challenger_->shown) return false;
     const double to_kick = challenger_->filter.innovation_m(z, t) / challenger_->filter.sigmas_m(t, config_, 1.0);
     return to_kick < main_->filter.innovation_m(z, t) / main_->filter.sigmas_m(t, config_, 1.0);
 }

@@ -309,31 +309,22 @@ TEST(BallTracker, AKickWhoseFirstJumpLookedSidewaysIsStillTheRobotsKick) {
     CHECK(std::abs(tracker.estimate(seen.back().first)->vel_mps.y()) < 0.05);
 }
 
-namespace {
-
 // Two cameras exposing together see a ball lying in front of a round robot facing +x, kicked
-// along +x at 3 m/s at kick_s (sliding at 3 m/s^2); at the first frame after the kick camera
-// 0 sees it first_jump_m along, camera 1 that and 3 mm more. The tracker's estimate after each
-// frame from the 2nd after the kick on, against the truth: the worst velocity error.
-double worst_after_two_camera_kick(double kick_s, double first_jump_m) {
+// along +x at 3 m/s 3 ms before a frame: there camera 0 sees it 10 mm along (a kick's jump),
+// camera 1 7 mm (within the lying ball's kick gate once it has taken camera 0's). Camera 1's
+// view is the kick's too: taken for the ball lying, it ended the kick, and the estimate lay
+// still until the next frame (0.01 m/s along x; now the kick's first guess, 3.6 m/s).
+TEST(BallTracker, AnotherCamerasViewOfAKicksFirstInstantIsTheKicks) {
     BallTracker tracker{BallConfig{}};
     const Obstacle robot{{0.0, 0.0}, {0.0, 0.0}, 0.09, 0.0, 0.0, std::nullopt};
     const Eigen::Vector2d rest(0.09 + 0.0215 + 0.002, 0.0);
-    const auto truth = [&](double t) {
-        const double tau = std::max(0.0, t - kick_s);
-        return std::pair{Eigen::Vector2d(rest + Eigen::Vector2d(3.0 * tau - 1.5 * tau * tau, 0.0)),
-                         Eigen::Vector2d(tau > 0.0 ? 3.0 - 3.0 * tau : 0.0, 0.0)};
-    };
     std::uint32_t frame_number = 0;
-    int after = 0;
-    double worst = 0.0;
-    for (int k = 0; k < 90; ++k) {
+    for (int k = 0; k <= 30; ++k) {
         const double t = k / 60.0;
-        if (t > kick_s) ++after;
         for (std::uint32_t camera = 0; camera < 2; ++camera) {
             const double wobble = ((k + static_cast<int>(camera)) % 2 == 0 ? 1.0 : -1.0) * 0.001;
-            Eigen::Vector2d z = truth(t).first + Eigen::Vector2d(wobble, -wobble);
-            if (after == 1) z = rest + Eigen::Vector2d(first_jump_m + 0.003 * camera, 0.0);
+            Eigen::Vector2d z = rest + Eigen::Vector2d(wobble, -wobble);
+            if (k == 30) z = rest + Eigen::Vector2d(camera == 0 ? 0.010 : 0.007, 0.0);
             vision::DetectionFrame f;
             f.frame_number = frame_number++;
             f.camera_id = camera;
@@ -342,21 +333,11 @@ double worst_after_two_camera_kick(double kick_s, double first_jump_m) {
             Obstacle o = robot;
             o.t_s = t;
             tracker.process(f, std::span(&o, 1));
-            if (after >= 2 && t < kick_s + 0.1)
-                worst = std::max(worst, (tracker.estimate(t)->vel_mps - truth(t).second).norm());
         }
     }
-    return worst;
-}
-
-}  // namespace
-
-// The kick's first instant seen by two cameras: the first a small jump (6.8 mm: a hidden
-// challenger), the second a larger one. The second camera's view is the kick's: taken for the
-// ball lying it started a challenger of no speed and the kick was lost (1.17 m/s off; now
-// under 0.1).
-TEST(BallTracker, AnotherCamerasViewOfAKicksFirstInstantIsTheKicks) {
-    CHECK(worst_after_two_camera_kick(0.497, 0.0068) < 0.3);
+    const auto e = tracker.estimate(0.5);
+    CHECK(e.has_value());
+    CHECK(e->vel_mps.x() > 2.0);
 }
 
 // Kicked without spin, the ball slides; the friction spins it up (2.5 times its deceleration

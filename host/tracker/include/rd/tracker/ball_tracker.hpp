@@ -20,8 +20,8 @@
 // starts at the middle of the speeds it can have (from the least that takes the ball from
 // the last detection that showed it lying to this one, up to the fastest kick): until the
 // next detection, which may be 12 ms away, it errs least that way. Another camera's view of
-// the same instant goes to the kick's challenger when it explains it better than the ball
-// lying (taken for the ball lying it ended the kick), and what followed the ball lying
+// the same instant goes to a shown kick's challenger when it explains it better than the
+// ball lying (taken for the ball lying it ended the kick), and what followed the ball lying
 // without becoming a kick joins the detections of it lying.
 //
 // A kick from the robot the ball lay at is fitted along that robot's heading (kick_fit.hpp).
@@ -91,8 +91,8 @@ class BallTracker {
     [[nodiscard]] KickLook kick_look(const Track& track, const Eigen::Vector2d& z) const;
     // The heading of the robot the ball lies in front of, if one does.
     [[nodiscard]] std::optional<KickDirection> kicker_heading(const Track& track) const;
-    // A detection the kick's challenger explains better than the ball lying (another camera's
-    // view of the kick's first instant): the kick's, not the lying ball's.
+    // A detection a shown kick's challenger explains better than the ball lying (another
+    // camera's view of the kick's first instant): the kick's, not the lying ball's.
     [[nodiscard]] bool kick_sees(const Eigen::Vector2d& z, double t) const;
     // Where the ball lay, and the least speed a kick from there to z at t can have had.
     [[nodiscard]] Eigen::Vector2d rest_m() const;
