@@ -46,7 +46,7 @@ void reflect(BallKinematics& b, const Eigen::Vector2d& n, const Eigen::Vector2d&
     b.vel_mps -= (1.0 + e) * vn * n;
 }
 
-bool walls_bounce(BallKinematics& b, const Walls& w, const BallParams& p) {
+bool walls_bounce(BallKinematics& b, const Walls& w, const BallParams& p, MotionReport& report) {
     if (w.x_m <= 0.0) return false;
     bool bounced = false;
     const double r = p.radius_m;
@@ -57,6 +57,9 @@ bool walls_bounce(BallKinematics& b, const Walls& w, const BallParams& p) {
         if (b.vel_mps(axis) * side <= 0.0) return;
         const double over = std::abs(coord) - (limit - r);
         b.pos_m(axis) = side * (limit - r - p.wall_restitution * over);
+        report.bounce_normal = Eigen::Vector2d::Zero();
+        report.bounce_normal(axis) = -side;
+        report.bounce_in_mps = std::abs(b.vel_mps(axis));
         b.vel_mps(axis) = -p.wall_restitution * b.vel_mps(axis);
         bounced = true;
     };
@@ -66,24 +69,48 @@ bool walls_bounce(BallKinematics& b, const Walls& w, const BallParams& p) {
     return bounced;
 }
 
-bool robots_bounce(BallKinematics& b, double t_s, std::span<const Obstacle> obstacles, const BallParams& p) {
+bool robots_bounce(BallKinematics& b, double t_s, std::span<const Obstacle> obstacles, const BallParams& p,
+                   MotionReport& report) {
     bool bounced = false;
     for (const Obstacle& o : obstacles) {
         const Eigen::Vector2d at = o.pos_m + o.vel_mps * (t_s - o.t_s);
-        const Eigen::Vector2d d = b.pos_m - at;
-        const double dist = d.norm();
-        const double reach = o.radius_m + p.radius_m;
-        if (dist >= reach || dist < 1e-9) continue;
-        const Eigen::Vector2d n = d / dist;
-        if ((b.vel_mps - o.vel_mps).dot(n) >= 0.0) continue;
+        if ((b.pos_m - at).norm() < 1e-9) continue;
+        const OutlineGap contact = outline_gap(o, at, b.pos_m);
+        if (contact.gap_m >= p.radius_m) continue;
+        const Eigen::Vector2d n = contact.normal;
+        const double in = -(b.vel_mps - o.vel_mps).dot(n);
+        if (in <= 0.0) continue;
         reflect(b, n, o.vel_mps, p.robot_restitution);
-        b.pos_m = at + n * reach;
+        b.pos_m += n * (p.radius_m - contact.gap_m);
+        report.bounce_normal = n;
+        report.bounce_in_mps = in;
         bounced = true;
     }
     return bounced;
 }
 
 }  // namespace
+
+OutlineGap outline_gap(const Obstacle& robot, const Eigen::Vector2d& robot_at, const Eigen::Vector2d& point_m) {
+    const Eigen::Vector2d d = point_m - robot_at;
+    const double dist = d.norm();
+    const OutlineGap round{dist - robot.radius_m, dist > 0.0 ? (d / dist).eval() : Eigen::Vector2d::UnitX().eval()};
+    if (!robot.heading_rad || !robot.front_m || *robot.front_m >= robot.radius_m) return round;
+    const double front = std::max(0.0, *robot.front_m);
+    const Eigen::Vector2d facing(std::cos(*robot.heading_rad), std::sin(*robot.heading_rad));
+    const OutlineGap flat{d.dot(facing) - front, facing};
+    // Inside both the circle and the front's half-plane: out the shallower way.
+    if (round.gap_m <= 0.0 && flat.gap_m <= 0.0) return round.gap_m > flat.gap_m ? round : flat;
+    const Eigen::Vector2d side(-facing.y(), facing.x());
+    const double across = d.dot(side);
+    const double half_chord = std::sqrt(robot.radius_m * robot.radius_m - front * front);
+    if (flat.gap_m > 0.0 && std::abs(across) <= half_chord) return flat;
+    // Nearest the arc, unless that point of the circle is cut away: then the front's corner.
+    if (round.normal.dot(facing) * robot.radius_m <= front) return round;
+    const Eigen::Vector2d corner = facing * front + side * std::copysign(half_chord, across);
+    const Eigen::Vector2d off = d - corner;
+    return {off.norm(), off.normalized()};
+}
 
 bool BallKinematics::sliding() const { return (vel_mps - spin_vel_mps).norm() > kRollingSlip_mps; }
 
@@ -114,9 +141,14 @@ BallKinematics propagate(const BallKinematics& start, double t0_s, double dt_s, 
             b.spin_vel_mps = b.vel_mps;
         }
         // The spin is left as it was: after a bounce the ball slides.
-        const bool off_wall = walls_bounce(b, walls, params);
-        const bool off_robot = robots_bounce(b, t0_s + (i + 1) * h, obstacles, params);
-        if ((off_wall || off_robot) && report != nullptr) report->bounced = true;
+        MotionReport bounce;
+        const bool off_wall = walls_bounce(b, walls, params, bounce);
+        const bool off_robot = robots_bounce(b, t0_s + (i + 1) * h, obstacles, params, bounce);
+        if ((off_wall || off_robot) && report != nullptr) {
+            report->bounced = true;
+            report->bounce_normal = bounce.bounce_normal;
+            report->bounce_in_mps = bounce.bounce_in_mps;
+        }
     }
     return b;
 }

@@ -15,7 +15,8 @@ struct BallConfig {
     double slide_accel_noise_mps2 = 0.6;  // ... while sliding: the friction is less regular
     double roll_decel_walk_mps2 = 0.03;   // how fast the rolling deceleration may wander, per sqrt(s)
     double slide_decel_walk_mps2 = 0.5;   // ... the sliding deceleration
-    double bounce_speed_sigma = 0.25;     // fraction of the speed uncertain after a bounce
+    double restitution_sigma = 0.1;       // how well the restitutions are known
+    double bounce_speed_sigma = 0.1;      // fraction of the speed uncertain across the contact normal after a bounce
     double meas_sigma_m = 0.003;          // SSL-Vision position noise
     double timing_sigma_s = 0.0006;       // camera clock offsets and exposure jitter, as noise along the motion
     double gate_sigma = 4.5;              // innovation gate in standard deviations
@@ -57,6 +58,10 @@ struct RobotConfig {
     double birth_min_span_s = 0.02;
     double birth_window_s = 0.2;
     double timeout_s = 0.5;  // unseen for this long: the track dies
+    // The ball bounces off a robot's outline: its circle (the geometry's robot radius) cut by
+    // the flat front this far from the centre along its heading, where a ball at the dribbler
+    // touches (the kick bar's plane: the paper's robot, as the simulator builds it).
+    double center_to_dribbler_m = 0.0633;
 };
 
 // Latency compensation: the world is predicted to the moment the next command takes
