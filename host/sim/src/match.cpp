@@ -204,9 +204,10 @@ Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
         if (auto r = teams_[t]->receive(sent[t]); !r) received[t] = fail(MatchError::Run, r.message());
     };
     const auto start = std::chrono::steady_clock::now();
-    const bool both = teams_[0] && teams_[1] && (due > 0 || !referee_due_.empty());
-    if (side_ && both) {
-        side_->run_beside([&] { send_and_receive(1); }, [&] { send_and_receive(0); });
+    // A vision frame's loops side by side; a referee message alone is less work than
+    // handing it over.
+    if (side_ && teams_[0] && teams_[1] && due > 0) {
+        side_->run_beside([&] { send_and_receive(1); }, [&] { send_and_receive(0); }, next_frame_expected(due, start));
     } else {
         send_and_receive(0);
         send_and_receive(1);
@@ -221,6 +222,25 @@ Result<Ok, MatchError> Match::deliver(std::int64_t now_ns) {
     host_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (due > 0) ++frames_;
     return Ok{};
+}
+
+SideWorker::Clock::time_point Match::next_frame_expected(std::size_t due, SideWorker::Clock::time_point now) {
+    const std::int64_t now_ns = world_->now_ns();
+    const std::int64_t next_ns =
+        due < vision_pending_.size()
+            ? vision_pending_[due].deliver_ns
+            : vision_->next_frame_ns() + static_cast<std::int64_t>(std::llround(config_.vision.latency_s * 1e9));
+    // At the pace since the last frame: the wall time a simulated nanosecond took.
+    SideWorker::Clock::time_point expected{};
+    if (last_frame_ns_ > 0 && now_ns > last_frame_ns_ && next_ns > now_ns) {
+        const double wall_per_ns =
+            static_cast<double>((now - last_frame_wall_).count()) / static_cast<double>(now_ns - last_frame_ns_);
+        expected = now + SideWorker::Clock::duration(
+                             static_cast<SideWorker::Clock::rep>(wall_per_ns * static_cast<double>(next_ns - now_ns)));
+    }
+    last_frame_ns_ = now_ns;
+    last_frame_wall_ = now;
+    return expected;
 }
 
 void Match::watch_latency(std::int64_t now_ns) {

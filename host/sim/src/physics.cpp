@@ -38,7 +38,8 @@ class FieldWorld final : public btDiscreteDynamicsWorld {
     void predictUnconstraintMotion(btScalar h) override {
         for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
             btRigidBody* body = m_nonStaticRigidBodies[i];
-            body->applyDamping(h);
+            // Undamped (the bodies here): Bullet would scale the velocities by pow(1, h), exactly 1.
+            if (body->getLinearDamping() != 0 || body->getAngularDamping() != 0) body->applyDamping(h);
             if (body == sweeping_)
                 body->predictIntegratedTransform(h, body->getInterpolationWorldTransform());
             else

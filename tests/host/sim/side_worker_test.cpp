@@ -47,3 +47,37 @@ TEST(SideWorker, ComesBackAfterSleepingBetweenJobs) {
     }
     LONGS_EQUAL(5, done);
 }
+
+// Told when the next job comes, the worker naps until shortly before it and watches for it;
+// a job sooner than said (it is still napping), much later (it has gone to sleep) or at
+// once (the time already past) is run all the same, exactly once, and both parts are done.
+TEST(SideWorker, RunsEachJobWhateverTheTimeItWasToldOfTheNext) {
+    using Clock = rd::sim::SideWorker::Clock;
+    rd::sim::SideWorker side;
+    std::atomic<int> runs{0};
+    int here = 0;
+    const std::chrono::microseconds gap[] = {std::chrono::microseconds(300), std::chrono::microseconds(0),
+                                             std::chrono::microseconds(1500), std::chrono::microseconds(-200)};
+    for (int i = 0; i < 400; ++i) {
+        const auto told = gap[i % 4];
+        side.run_beside([&] { runs.fetch_add(1); }, [&] { ++here; }, Clock::now() + told);
+        LONGS_EQUAL(i + 1, runs.load());
+        // Now as told, now far sooner, now later than its watch lasts.
+        const auto wait = i % 3 == 0 ? told : i % 3 == 1 ? std::chrono::microseconds(0) : 2 * told;
+        const auto until = Clock::now() + wait;
+        while (Clock::now() < until) {}
+    }
+    LONGS_EQUAL(400, here);
+}
+
+// A worker napping on its timer when the match ends: it is stopped at once, not left asleep.
+TEST(SideWorker, StopsWhileNapping) {
+    using Clock = rd::sim::SideWorker::Clock;
+    const auto start = Clock::now();
+    {
+        rd::sim::SideWorker side;
+        side.run_beside([] {}, [] {}, Clock::now() + std::chrono::milliseconds(1));
+        side.run_beside([] {}, [] {}, Clock::now() + std::chrono::seconds(30));  // beyond any nap: asleep
+    }
+    CHECK(Clock::now() - start < std::chrono::seconds(5));
+}

@@ -138,6 +138,8 @@ class Match {
     [[nodiscard]] std::size_t captures_in_flight() const;
     void keep_pace(Pace& pace, double speed, std::int64_t now_ns) const;
     [[nodiscard]] Result<Ok, MatchError> deliver(std::int64_t now_ns);
+    // When the frame after the one delivered now (the first `due` pending) reaches the teams, in wall time.
+    [[nodiscard]] SideWorker::Clock::time_point next_frame_expected(std::size_t due, SideWorker::Clock::time_point now);
     void watch_latency(std::int64_t now_ns);
     [[nodiscard]] const std::vector<TruthRobot>& truth();
     void serve_remote(std::span<const KickRecord> kicks);
@@ -179,6 +181,8 @@ class Match {
     std::unique_ptr<ControlPorts> ports_;
     std::vector<std::uint8_t> drain_;   // an external team's host modem's telemetry, read to nobody
     std::unique_ptr<SideWorker> side_;  // the blue team's loop beside the yellow one's (parallel_teams)
+    std::int64_t last_frame_ns_ = 0;    // the last frame handed to side_, simulated and wall time
+    SideWorker::Clock::time_point last_frame_wall_{};
 };
 
 }  // namespace rd::sim

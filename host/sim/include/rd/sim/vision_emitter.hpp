@@ -50,6 +50,7 @@ class VisionEmitter {
 
     // Whether a frame is captured at this simulated time.
     [[nodiscard]] bool due(std::int64_t now_ns) const { return now_ns >= next_frame_ns_; }
+    [[nodiscard]] std::int64_t next_frame_ns() const { return next_frame_ns_; }
     // Captures every camera now; appends its packets (and geometry when due).
     void capture(std::int64_t now_ns, const BallState& ball, const std::vector<TruthRobot>& robots,
                  std::vector<OutgoingPacket>& out);
