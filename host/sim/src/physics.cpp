@@ -22,17 +22,48 @@ constexpr int kRobot = 4;
 constexpr int kBall = 8;
 
 btScalar s(double v) { return static_cast<btScalar>(v); }
+constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
+
+// A robot turns about z alone: its heading is an angle, advanced by its turn rate each step
+// and turned into the basis by one cosine and sine (Bullet would go through quaternions,
+// and reading the heading back would take an arctangent).
+struct Heading {
+    btRigidBody* body = nullptr;
+    double theta_rad = 0.0;  // in [-pi, pi]
+    Eigen::Vector2d cos_sin{1.0, 0.0};
+
+    void set(double theta) {
+        theta_rad = std::remainder(theta, 2.0 * kPi);
+        cos_sin = {std::cos(theta_rad), std::sin(theta_rad)};
+    }
+    void place(const btVector3& origin) const {
+        const btScalar c = s(cos_sin.x());
+        const btScalar n = s(cos_sin.y());
+        body->setWorldTransform(btTransform(btMatrix3x3(c, -n, 0, n, c, 0, 0, 0, 1), origin));
+    }
+    // Bullet's explicit step: the body moves by its velocity after the contacts.
+    void advance(btScalar h) {
+        theta_rad += static_cast<double>(body->getAngularVelocity().z()) * static_cast<double>(h);
+        if (theta_rad > kPi) theta_rad -= 2.0 * kPi;
+        if (theta_rad < -kPi) theta_rad += 2.0 * kPi;
+        cos_sin = {std::cos(theta_rad), std::sin(theta_rad)};
+        place(body->getWorldTransform().getOrigin() + body->getLinearVelocity() * h);
+    }
+};
 
 // Bullet's world, spared work whose result nobody reads: to find the bodies that sweep
 // (continuous collision detection) Bullet predicts every body's motion, then integrates
 // them all anyway; only the ball sweeps. A robot's predicted place would only stretch its
 // bounding box by its millimetre of travel, well inside the 2 cm that box keeps round it.
+// The robots' steps are their Headings' (the ball's is Bullet's, with its sweep). Their
+// inverse inertia in the world stays Bullet's first one: about z alone, turned about z.
 class FieldWorld final : public btDiscreteDynamicsWorld {
    public:
     using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
     void set_sweeping(btRigidBody* body) { sweeping_ = body; }
+    std::vector<Heading>& headings() { return headings_; }
 
    protected:
     void predictUnconstraintMotion(btScalar h) override {
@@ -50,9 +81,14 @@ class FieldWorld final : public btDiscreteDynamicsWorld {
         releasePredictiveContacts();
         if (sweeping_ != nullptr) createPredictiveContactsInternal(&sweeping_, 1, h);
     }
+    void integrateTransforms(btScalar h) override {
+        if (sweeping_ != nullptr) integrateTransformsInternal(&sweeping_, 1, h);
+        for (Heading& r : headings_) r.advance(h);
+    }
 
    private:
     btRigidBody* sweeping_ = nullptr;
+    std::vector<Heading> headings_;  // the robots, in order
 };
 
 struct Physics::Bullet {
@@ -144,6 +180,7 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
         r->setActivationState(DISABLE_DEACTIVATION);
         b.world.addRigidBody(r.get(), kRobot, kStatic | kRobot | kBall);
         r->setGravity(btVector3(0, 0, 0));
+        b.world.headings().push_back({r.get()});
         b.robots.push_back(std::move(r));
     }
     b.shapes.push_back(std::move(hull));
@@ -175,11 +212,13 @@ Physics::~Physics() {
 
 std::size_t Physics::robot_count() const { return bullet_->robots.size(); }
 
+const Eigen::Vector2d& Physics::robot_heading(std::size_t i) const { return bullet_->world.headings().at(i).cos_sin; }
+
 void Physics::place_robot(std::size_t i, const Eigen::Vector2d& pos_m, double theta_rad) {
     btRigidBody& r = *bullet_->robots.at(i);
-    btTransform tf(btQuaternion(btVector3(0, 0, 1), s(theta_rad)),
-                   btVector3(s(pos_m.x()), s(pos_m.y()), s(0.5 * body_.height_m + 0.002)));
-    r.setWorldTransform(tf);
+    Heading& h = bullet_->world.headings().at(i);
+    h.set(theta_rad);
+    h.place(btVector3(s(pos_m.x()), s(pos_m.y()), s(0.5 * body_.height_m + 0.002)));
     r.setLinearVelocity(btVector3(0, 0, 0));
     r.setAngularVelocity(btVector3(0, 0, 0));
     r.clearForces();
@@ -277,17 +316,9 @@ void Physics::apply_ball_floor(double h_s) {
 PlanarState Physics::read_robot(std::size_t i) const {
     const btRigidBody& r = *bullet_->robots.at(i);
     const btTransform& tf = r.getWorldTransform();
-    // A robot turns about z only, its basis' (2, 0) stays 0: Bullet's Euler angles (pitch
-    // -asin 0, the cosines 1) then come down to this one arctangent, bit for bit.
-    const btMatrix3x3& m = tf.getBasis();
-    btScalar yaw = 0, pitch = 0, roll = 0;
-    if (m[2].x() == 0)
-        yaw = btAtan2(m[1].x(), m[0].x());
-    else
-        m.getEulerZYX(yaw, pitch, roll);
     PlanarState out;
     out.pos_m = {tf.getOrigin().x(), tf.getOrigin().y()};
-    out.theta_rad = yaw;
+    out.theta_rad = bullet_->world.headings()[i].theta_rad;
     out.vel_mps = {r.getLinearVelocity().x(), r.getLinearVelocity().y()};
     out.omega_radps = r.getAngularVelocity().z();
     return out;

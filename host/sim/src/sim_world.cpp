@@ -38,8 +38,6 @@ SimWorld::SimWorld(const WorldConfig& config)
         bodies_[t].resize(config.field.robots_per_team);
     }
     holding_.assign(2 * config.field.robots_per_team, 0);
-    heading_.assign(2 * config.field.robots_per_team, Eigen::Vector2d(1.0, 0.0));
-    heading_theta_.assign(2 * config.field.robots_per_team, 0.0);
     kicks_.reserve(16);
 }
 
@@ -53,13 +51,8 @@ void SimWorld::set_link_cut(TeamColor team, std::size_t id, bool cut) {
 
 void SimWorld::sense(TeamColor team, std::size_t id) {
     const PlanarState& s = physics_.robot(body(team, id));
-    // A robot that has not turned since the last millisecond keeps its (cos, sin).
-    if (s.theta_rad != heading_theta_[body(team, id)]) {
-        heading_[body(team, id)] = {std::cos(s.theta_rad), std::sin(s.theta_rad)};
-        heading_theta_[body(team, id)] = s.theta_rad;
-    }
-    const double c = heading_[body(team, id)].x();
-    const double sn = heading_[body(team, id)].y();
+    const double c = physics_.robot_heading(body(team, id)).x();
+    const double sn = physics_.robot_heading(body(team, id)).y();
     bodies_[index(team)][id] = {static_cast<float>(c * s.vel_mps.x() + sn * s.vel_mps.y()),
                                 static_cast<float>(-sn * s.vel_mps.x() + c * s.vel_mps.y()),
                                 static_cast<float>(s.omega_radps)};
@@ -76,8 +69,8 @@ void SimWorld::sense(TeamColor team, std::size_t id) {
 void SimWorld::act(TeamColor team, std::size_t id) {
     simboard::SimRobot& r = *robots_[index(team)][id];
     const PlanarState& s = physics_.robot(body(team, id));
-    const double c = heading_[body(team, id)].x();  // sensed this millisecond; the body has not moved since
-    const double sn = heading_[body(team, id)].y();
+    const double c = physics_.robot_heading(body(team, id)).x();  // the body has not moved since it was sensed
+    const double sn = physics_.robot_heading(body(team, id)).y();
     const simboard::DriveForces& f = r.drive_forces();
     physics_.push_robot(body(team, id), rotate({f.fx_N, f.fy_N}, c, sn), f.torque_Nm);
     const bool holding = r.dribbler().holding;

@@ -102,6 +102,30 @@ TEST(Physics, ARobotPushedByAForceAcceleratesAtFOverM) {
     DOUBLES_EQUAL(0.5, p.robot(0).theta_rad, 1e-5);
 }
 
+// A robot's heading is an angle advanced by its turn rate (kept within [-pi, pi]), and its
+// hull turns with it: after turning past pi, a ball rolled at it from where it now faces
+// stops at its flat front, not at the round side that faced there before.
+TEST(Physics, ARobotTurningPastPiKeepsItsHeadingAndItsFrontTurnsWithIt) {
+    Physics p(rd::sim::division_b(), 1);
+    p.place_robot(0, {0.0, 1.0}, 3.0);
+    p.set_robot_velocity(0, {0.0, 0.0}, 2.0);
+    advance(p, 1.0);
+    const double theta = 3.0 + 2.0 - 2.0 * 3.14159265358979323846;
+    DOUBLES_EQUAL(theta, p.robot(0).theta_rad, 1e-6);
+    DOUBLES_EQUAL(std::cos(p.robot(0).theta_rad), p.robot_heading(0).x(), 1e-15);
+    DOUBLES_EQUAL(std::sin(p.robot(0).theta_rad), p.robot_heading(0).y(), 1e-15);
+    p.set_robot_velocity(0, {0.0, 0.0}, 0.0);
+    // 1 cm off the front (inside the round side's reach), rolled gently at it.
+    const double front = p.robot_body().front_m + p.ball_params().radius_m;
+    const Eigen::Vector2d facing(std::cos(theta), std::sin(theta));
+    const Eigen::Vector2d at = p.robot(0).pos_m + (front + 0.01) * facing;
+    p.place_ball({at.x(), at.y(), 0.0}, {-0.3 * facing.x(), -0.3 * facing.y(), 0.0});
+    advance(p, 0.5);
+    const double apart = (p.ball().pos_m.head<2>() - p.robot(0).pos_m).norm();
+    CHECK(apart > front - 0.003);
+    CHECK(apart < front + 0.01);  // the round side is 26 mm further out
+}
+
 TEST(Physics, TheBallStopsAtTheFlatFrontAndTheDribblerHoldsIt) {
     Physics p(rd::sim::division_b(), 1);
     p.place_robot(0, {0.0, 1.0}, 0.0);

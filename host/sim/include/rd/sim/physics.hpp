@@ -83,6 +83,8 @@ class Physics {
     void step(double h_s);
 
     [[nodiscard]] const PlanarState& robot(std::size_t i) const { return robot_states_.at(i); }
+    // (cos, sin) of robot i's heading.
+    [[nodiscard]] const Eigen::Vector2d& robot_heading(std::size_t i) const;
     [[nodiscard]] BallState ball() const;
     [[nodiscard]] std::size_t robot_count() const;
     [[nodiscard]] const BallParams& ball_params() const { return ball_params_; }
@@ -104,7 +106,7 @@ class Physics {
     double last_vz_ = 0.0;
     std::uint64_t hops_ = 0;
     // Read from Bullet once per step (or placement): the firmware models, the referee and
-    // vision read every robot several times a millisecond, and the Euler angles cost.
+    // vision read every robot several times a millisecond.
     std::vector<PlanarState> robot_states_;
 };
 

@@ -99,8 +99,6 @@ class SimWorld {
     std::array<std::vector<simboard::SimRobot*>, 2> robots_;
     std::array<std::vector<simboard::BodyVelocity>, 2> bodies_;
     std::vector<std::uint8_t> holding_;
-    std::vector<Eigen::Vector2d> heading_;  // (cos, sin) of each body's heading, from sense() for act()
-    std::vector<double> heading_theta_;     // the heading they are of
     std::vector<KickRecord> kicks_;
     bool teleported_ball_ = false;
     std::int64_t now_ns_ = 0;
