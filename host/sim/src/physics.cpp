@@ -132,6 +132,10 @@ Physics::Physics(const FieldConfig& field, std::size_t robots, const RobotBody& 
                                              &b.robot_pairs);
     b.world.setGravity(btVector3(0, 0, s(-9.81)));
     b.world.setForceUpdateAllAabbs(false);
+    // The contacts' sweeps stop once one changes the velocities by no more than 0.1 mm/s
+    // (Bullet's residual is the sum of the squared velocity changes): in a scrum that is
+    // after 3 sweeps on average, not all 10 of them (Bullet's default goes on to the last).
+    b.world.getSolverInfo().m_leastSquaresResidualThreshold = 1e-8f;
     // The floor: the ball's friction with it is modelled by hand (apply_ball_floor).
     b.add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btVector3(0, 0, 0),
                  ball.floor_restitution, 0.0, kFloor, kBall);
