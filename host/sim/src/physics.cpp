@@ -81,6 +81,17 @@ class FieldWorld final : public btDiscreteDynamicsWorld {
         releasePredictiveContacts();
         if (sweeping_ != nullptr) createPredictiveContactsInternal(&sweeping_, 1, h);
     }
+    // A robot's box once, where it is: Bullet would take it at the predicted place too and
+    // join the two, and the prediction is where it is (above).
+    void updateAabbs() override {
+        const btVector3 reach(gContactBreakingThreshold, gContactBreakingThreshold, gContactBreakingThreshold);
+        for (const Heading& r : headings_) {
+            btVector3 low, high;
+            r.body->getCollisionShape()->getAabb(r.body->getWorldTransform(), low, high);
+            getBroadphase()->setAabb(r.body->getBroadphaseHandle(), low - reach, high + reach, getDispatcher());
+        }
+        if (sweeping_ != nullptr) updateSingleAabb(sweeping_);
+    }
     void integrateTransforms(btScalar h) override {
         if (sweeping_ != nullptr) integrateTransformsInternal(&sweeping_, 1, h);
         for (Heading& r : headings_) r.advance(h);
