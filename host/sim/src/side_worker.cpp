@@ -19,11 +19,16 @@ constexpr auto kLongestNap = std::chrono::milliseconds(2);
 constexpr unsigned long kTimerSlack_ns = 1000;  // the default 50 us would blur the wake-up time
 
 // Watches `counter` until it is no longer `old` or the clock passes `until`; its value then.
-std::uint32_t watch(const std::atomic<std::uint32_t>& counter, std::uint32_t old, Clock::time_point until) {
+// `yielding`: the core goes to any other thread that wants it meanwhile (another match's).
+std::uint32_t watch(const std::atomic<std::uint32_t>& counter, std::uint32_t old, Clock::time_point until,
+                    bool yielding = false) {
     for (unsigned spins = 0;; ++spins) {
         const std::uint32_t now = counter.load(std::memory_order_acquire);
         if (now != old) return now;
-        if (spins % 64 == 63 && Clock::now() > until) return old;
+        if (spins % 64 == 63) {
+            if (Clock::now() > until) return old;
+            if (yielding) std::this_thread::yield();
+        }
     }
 }
 
@@ -72,7 +77,7 @@ std::uint32_t SideWorker::await_job(std::uint32_t seen) {
     const Clock::time_point now = Clock::now();
     if (next > now && next - now < kLongestNap) {
         std::this_thread::sleep_until(next - kWakeEarly);
-        if (const std::uint32_t n = watch(posted_, seen, next + kWatchLate); n != seen) return n;
+        if (const std::uint32_t n = watch(posted_, seen, next + kWatchLate, true); n != seen) return n;
     }
     return sleep_on(posted_, seen);
 }
