@@ -1,5 +1,6 @@
 // The field's physics against hand calculations: the ball's two decelerations, a chip's
-// flight and hops, a bounce off a wall, a robot pushed by a force, the dribbler's hold.
+// flight and hops, a bounce off a wall, a robot pushed by a force, a robot turning, two
+// robots pushed together, the dribbler's hold.
 #include <algorithm>
 #include <cmath>
 
@@ -162,4 +163,25 @@ TEST(Physics, AGoalsBackWallStopsTheBall) {
     DOUBLES_EQUAL(back - p.ball_params().radius_m, deepest, 0.004);
     CHECK(bounced < 0.0);
     CHECK(-bounced < 0.25 * 3.0);  // the goal's damped wall
+}
+
+// Two robots driven into each other (the scripted opponent's scrums), one's flat front on
+// the other's back: they stand still, apart by their hulls (and Bullet's margins), though
+// the contacts' sweeps end each millisecond once they change the velocities by 0.1 mm/s.
+TEST(Physics, TwoRobotsPushedTogetherComeToRestAtTheirHulls) {
+    Physics p(rd::sim::division_b(), 2);
+    p.place_robot(0, {-0.1, 1.0}, 0.0);
+    p.place_robot(1, {0.1, 1.0}, 0.0);
+    double closest = 1.0;
+    for (int i = 0; i < 1000; ++i) {
+        p.push_robot(0, {20.0, 0.0}, 0.0);
+        p.push_robot(1, {-20.0, 0.0}, 0.0);
+        p.step(kH);
+        closest = std::min(closest, (p.robot(1).pos_m - p.robot(0).pos_m).norm());
+    }
+    CHECK(closest > p.robot_body().front_m + p.robot_body().radius_m);
+    CHECK(closest < p.robot_body().front_m + p.robot_body().radius_m + 0.005);
+    // Sweeps ended too soon (a residual of 1e-2 (m/s)^2) leave them rocking at 0.12 m/s.
+    CHECK(p.robot(0).vel_mps.norm() < 1e-3);
+    CHECK(p.robot(1).vel_mps.norm() < 1e-3);
 }
