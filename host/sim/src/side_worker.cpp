@@ -73,6 +73,8 @@ void SideWorker::run_beside(const std::function<void()>& job, const std::functio
 }
 
 std::uint32_t SideWorker::await_job(std::uint32_t seen) {
+    // Posted while the worker was busy (it is told of the one after that): no nap.
+    if (const std::uint32_t n = posted_.load(std::memory_order_acquire); n != seen) return n;
     const Clock::time_point next{Clock::duration(next_.load(std::memory_order_relaxed))};
     const Clock::time_point now = Clock::now();
     if (next > now && next - now < kLongestNap) {
