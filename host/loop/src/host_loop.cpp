@@ -64,7 +64,8 @@ Result<Ok, LoopError> HostLoop::step(const Packet& packet) {
     if (held_tick_ns_ && !joins_arrival(packet, *held_tick_ns_))
         if (auto r = flush(); !r) return r;
     if (auto r = take(packet); !r) return r;
-    if (held_tick_ns_ && packet.arrival == Arrival::Last) return flush();
+    // Ticking on every snapshot (period 0), nothing waits.
+    if (held_tick_ns_ && (packet.arrival == Arrival::Last || config_.tick_period_s <= 0.0)) return flush();
     return Ok{};
 }
 

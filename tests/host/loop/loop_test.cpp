@@ -158,6 +158,18 @@ TEST(HostLoop, ATickWaitsForTheRestOfItsArrival) {
     for (const auto& [sequence, taken] : controller.seen) UNSIGNED_LONGS_EQUAL(taken - 1, sequence);
 }
 
+TEST(HostLoop, TickingOnEverySnapshotWaitsForNoArrival) {
+    loop::ManualClock clock;
+    perception::Pipeline pipeline(testkit::pipeline_config());
+    Seeing controller(pipeline);
+    loop::HostLoop host_loop({pipeline, clock, &controller}, config_with(0.0));
+    for (const auto& p : frames_as_arrivals(testkit::match_packets(0.5, false), true)) {
+        CHECK(host_loop.step(p).ok());
+        CHECK_FALSE(host_loop.holds_tick());
+    }
+    UNSIGNED_LONGS_EQUAL(host_loop.stats().snapshots, controller.seen.size());
+}
+
 TEST(HostLoop, AHeldTickIsMadeBeforeAPacketOfAnotherArrival) {
     // A source that never says where an arrival ends: each tick is made before the first
     // packet of the next, or at finish(), and they are the ticks a source that says so gets.

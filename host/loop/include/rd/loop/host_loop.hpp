@@ -38,7 +38,7 @@ struct LoopConfig {
     // The controller runs on the first snapshot at or after each multiple of this period
     // (host receive time), after the rest of that packet's arrival, so several cameras'
     // packets per frame give one command frame.
-    // 0: on every snapshot.
+    // 0: on every snapshot, at once.
     double tick_period_s = 1.0 / 60.0;
     // LoopStats::snapshot_digest, chained over every snapshot (rd perceive and rd replay
     // print it; a few microseconds a snapshot, which rd sim, not printing it, spares).
