@@ -563,10 +563,13 @@ def case_sim_controls(args, driver):
             check(after["timeline"]["paused"], "still paused")
             steps.append((after["snapshot"]["sequence"] - before["snapshot"]["sequence"], dt))
         print("steps (snapshots, simulated ms): " + "; ".join(f"{n}, {dt * 1000:.1f}" for n, dt in steps))
-        # The ball dragged to (1, -1.5) m: the next vision frame sees it there.
+        # The ball dragged to a spot clear of the robots (a robot there would push it in the
+        # placement's frame): the next vision frame sees it there.
         f = frame(driver)
         ball = f["snapshot"]["ball"]["pos_m"]
-        target = (1.0, -1.5)
+        robots = [r["pos_m"] for r in f["snapshot"]["ours"] + f["snapshot"]["theirs"]]
+        spots = [(1.0, -1.5), (-1.0, -1.5), (1.0, 1.5), (-1.0, 1.5), (2.0, 0.0), (-2.0, 0.0), (0.0, 2.0), (0.0, -2.0)]
+        target = max(spots, key=lambda p: min([math.dist(p, r) for r in robots] + [math.dist(p, ball) - 0.4]))
         drag(driver, page_point(driver, *ball), page_point(driver, *target))
         f = wait_for("the ball seen where it was put", lambda: (lambda f: f if f["snapshot"]["detections"]["balls"] and min(
             math.dist(b["pos_m"], target) for b in f["snapshot"]["detections"]["balls"]) < 0.5 else None)(frame(driver)))
@@ -584,10 +587,14 @@ def case_sim_controls(args, driver):
             driver.find_element(By.ID, "step").click()
             f = wait_for("a step", lambda: (lambda g: g if g["snapshot"]["sequence"] != seq else None)(frame(driver)))
         tracked_ball = f["snapshot"]["ball"]["pos_m"]
-        check(math.dist(tracked_ball, target) < 0.03, f"the tracked ball at {tracked_ball}, put at {target}")
+        check(math.dist(tracked_ball, target) < 0.03, f"the tracked ball at {tracked_ball}, put at {target}: "
+              f"{f['snapshot']['ball']}, seen {f['snapshot']['detections']['balls']}, robots {robots}")
         # One of our robots, clear of the ball, dragged to (-1, 1) m.
         robot = next(r for r in f["snapshot"]["ours"] if math.dist(r["pos_m"], tracked_ball) > 0.3)
-        target_robot = (-1.0, 1.0)
+        others = [r["pos_m"] for r in f["snapshot"]["ours"] + f["snapshot"]["theirs"] if r["id"] != robot["id"] or
+                  r not in f["snapshot"]["ours"]]
+        target_robot = max([(-1.0, 1.0), (1.0, 1.0), (-1.0, -1.0), (1.0, -1.0), (-2.0, 1.0), (2.0, -1.0)],
+                           key=lambda p: min([math.dist(p, r) for r in others] + [math.dist(p, tracked_ball)]))
         drag(driver, page_point(driver, *robot["pos_m"]), page_point(driver, *target_robot))
         f = wait_for(f"robot {robot['id']} seen where it was put", lambda: (lambda f: f if any(
             r["id"] == robot["id"] and math.dist(r["pos_m"], target_robot) < 0.3 for r in f["snapshot"]["detections"]["ours"])

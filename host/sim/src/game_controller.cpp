@@ -112,6 +112,13 @@ void GameController::award_free_kick(std::int64_t now_ns, TeamColor team, const 
     next_placement_second_try_ = second_try;
 }
 
+void GameController::ball_placed_by_operator(const Eigen::Vector2d& pos_m) {
+    placed_m_ = pos_m;
+    // The operator's placement is the placement: the controller's own, still to come, is off.
+    place_later_.reset();
+    placement_.reset();
+}
+
 void GameController::controller_places(std::int64_t now_ns, TeamColor team, const Eigen::Vector2d& place_m) {
     msg_.designated_position_m = place_m;
     msg_.next_command = for_team(team, Command::DirectFreeYellow, Command::DirectFreeBlue);

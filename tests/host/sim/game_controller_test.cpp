@@ -187,6 +187,20 @@ TEST(GameController, ABallPutByTheOperatorInStopIsWhereTheFreeKickIsTaken) {
     DOUBLES_EQUAL(2.8, f.ball.pos_m.y(), 1e-9);
 }
 
+TEST(GameController, ABallPutByTheOperatorBeforeTheControllerPlacesItStaysPut) {
+    Field f;
+    f.into_play();
+    f.ball.pos_m = {1.0, 3.05, 0.0215};  // out: the controller will put it at (1, 2.8)
+    f.advance(0.01);
+    CHECK(f.gc.state().command == Command::Stop);
+    f.ball.pos_m = {-1.0, 1.0, 0.0215};  // put by hand before it does
+    f.gc.ball_placed_by_operator({-1.0, 1.0});
+    f.advance(3.2);
+    CHECK(f.gc.state().command == Command::DirectFreeYellow);
+    DOUBLES_EQUAL(-1.0, f.ball.pos_m.x(), 1e-9);
+    DOUBLES_EQUAL(1.0, f.ball.pos_m.y(), 1e-9);
+}
+
 TEST(GameController, ABallOverTheCrossbarHeightIsNoGoalButAGoalLineOut) {
     Field f;
     f.into_play();

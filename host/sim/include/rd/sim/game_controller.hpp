@@ -104,7 +104,7 @@ class GameController {
                 const std::vector<KickRecord>& kicks);
     // An operator put the ball at `pos_m` by hand: a kickoff or free kick still to come is
     // taken from there, not put back on its spot.
-    void ball_placed_by_operator(const Eigen::Vector2d& pos_m) { placed_m_ = pos_m; }
+    void ball_placed_by_operator(const Eigen::Vector2d& pos_m);
     // Where the simulator must put the ball (at rest), once.
     [[nodiscard]] std::optional<Eigen::Vector2d> take_ball_placement();
     // A message now and then, and at once after a change.
