@@ -119,11 +119,6 @@ struct KickResult {
     Rmse later_pos, later_vel;
 };
 
-void add(Rmse& to, const Rmse& from) {
-    to.sum_sq += from.sum_sq;
-    to.n += from.n;
-}
-
 KickResult kick_row(double decel, double speed, double spin, bool model) {
     KickResult r;
     for (int phase = 0; phase < 8; ++phase) {
@@ -143,8 +138,8 @@ KickResult kick_row(double decel, double speed, double spin, bool model) {
         auto d = make_tracker(s, model);
         const auto later =
             score_ball(d, s.frames, *s.world, [t_kick](double t) { return t >= t_kick + 0.1 && t < t_kick + 1.0; });
-        add(r.later_pos, later.pos_m);
-        add(r.later_vel, later.vel_mps);
+        r.later_pos.merge(later.pos_m);
+        r.later_vel.merge(later.vel_mps);
     }
     return r;
 }

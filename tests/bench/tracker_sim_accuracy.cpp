@@ -61,10 +61,8 @@ void kick_table() {
             }
             auto t = sim_tracker(s);
             const auto later = score_sim(t, s, [t_kick](double at) { return at >= t_kick + 0.1 && at < t_kick + 1.0; });
-            later_pos.sum_sq += later.pos_m.sum_sq;
-            later_pos.n += later.pos_m.n;
-            later_vel.sum_sq += later.vel_mps.sum_sq;
-            later_vel.n += later.vel_mps.n;
+            later_pos.merge(later.pos_m);
+            later_vel.merge(later.vel_mps);
             chips += t.ball_stats().chips;
         }
         std::printf("%-6.1f | %8.1f %8.2f | %8.1f %8.2f | %8.1f %8.2f | %8.1f %8.2f | %7.2f %7.3f | %5llu\n", speed,
@@ -115,16 +113,13 @@ void chip_table(double clearance) {
             {
                 auto t = sim_tracker(s);
                 const auto r = score_sim(t, s, [=](double at) { return at >= t_kick + 0.1 && at < t_land; });
-                flight_pos.sum_sq += r.pos_m.sum_sq;
-                flight_pos.n += r.pos_m.n;
-                flight_h.sum_sq += r.height_m.sum_sq;
-                flight_h.n += r.height_m.n;
+                flight_pos.merge(r.pos_m);
+                flight_h.merge(r.height_m);
             }
             {
                 auto t = sim_tracker(s);
                 const auto r = score_sim(t, s, [=](double at) { return at >= t_land && at < t_kick + 2.0; });
-                hops.sum_sq += r.pos_m.sum_sq;
-                hops.n += r.pos_m.n;
+                hops.merge(r.pos_m);
             }
             const auto landing = [&](double at) {
                 auto t = sim_tracker(s);

@@ -15,6 +15,11 @@ struct Rmse {
         sum_sq += err * err;
         ++n;
     }
+    // Another's errors counted in with these.
+    void merge(const Rmse& other) {
+        sum_sq += other.sum_sq;
+        n += other.n;
+    }
     [[nodiscard]] double value() const;
 };
 

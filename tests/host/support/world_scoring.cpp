@@ -89,13 +89,22 @@ namespace {
 
 // From the frame that brings the detection `shows` picks (given its number among those showing
 // the event, 1 = the first, and its capture time after the first's) to span_s after each event.
+// From a frame to a time after each event.
+struct EventSpan {
+    std::size_t from_frame;
+    double until_s;
+};
+
+FrameWindow window_of(std::vector<EventSpan> spans) {
+    return [spans = std::move(spans)](std::size_t frame, double t) {
+        return std::any_of(spans.begin(), spans.end(),
+                           [&](const EventSpan& s) { return frame >= s.from_frame && t < s.until_s; });
+    };
+}
+
 FrameWindow from_detection(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,
                            double span_s, double off_m, const std::function<bool(int n, double after_first_s)>& shows) {
-    struct Span {
-        std::size_t from_frame;
-        double until_s;
-    };
-    std::vector<Span> spans;
+    std::vector<EventSpan> spans;
     for (const BallEvent& e : world.events()) {
         if (e.kind != kind) continue;
         // A detection shows the event once the ball is off_m off the path it was on;
@@ -115,10 +124,7 @@ FrameWindow from_detection(const BallWorld& world, const std::vector<Measurement
             break;
         }
     }
-    return [spans](std::size_t frame, double t) {
-        return std::any_of(spans.begin(), spans.end(),
-                           [&](const Span& s) { return frame >= s.from_frame && t < s.until_s; });
-    };
+    return window_of(std::move(spans));
 }
 
 }  // namespace
@@ -169,11 +175,7 @@ struct ExposedAfter {
 
 FrameWindow after_velocity_bound(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,
                                  double sigma_m, double bound_mps, double span_s) {
-    struct Span {
-        std::size_t from_frame;
-        double until_s;
-    };
-    std::vector<Span> spans;
+    std::vector<EventSpan> spans;
     for (const BallEvent& e : world.events()) {
         if (e.kind != kind) continue;
         const ExposedAfter exposed(world, e, span_s);
@@ -186,10 +188,7 @@ FrameWindow after_velocity_bound(const BallWorld& world, const std::vector<Measu
             break;
         }
     }
-    return [spans](std::size_t frame, double t) {
-        return std::any_of(spans.begin(), spans.end(),
-                           [&](const Span& s) { return frame >= s.from_frame && t < s.until_s; });
-    };
+    return window_of(std::move(spans));
 }
 
 double velocity_bound_at(const BallWorld& world, const std::vector<Measurement>& frames, BallEventKind kind,

@@ -79,10 +79,8 @@ TEST(SimTracking, KickFromRestAtEightInstantsOfAFramePeriod) {
             CHECK(score_sim(c, s, sim_after_kick_seen(s, 3)).worst_vel_mps <= 0.25);
             auto d = sim_tracker(s);
             const auto later = score_sim(d, s, [t_kick](double t) { return t >= t_kick + 0.1 && t < t_kick + 1.0; });
-            later_pos.sum_sq += later.pos_m.sum_sq;
-            later_pos.n += later.pos_m.n;
-            later_vel.sum_sq += later.vel_mps.sum_sq;
-            later_vel.n += later.vel_mps.n;
+            later_pos.merge(later.pos_m);
+            later_vel.merge(later.vel_mps);
         }
         CHECK(later_pos.value() <= 0.0025);
         CHECK(later_vel.value() <= 0.06);
