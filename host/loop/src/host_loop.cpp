@@ -42,9 +42,7 @@ std::size_t first_difference(std::span<const std::uint8_t> a, std::span<const st
 
 // A packet that came in with the held tick's: it goes in before the decision.
 bool joins_arrival(const Packet& packet, std::int64_t arrival_ns) {
-    const bool frame_input = packet.kind == PacketKind::Vision || packet.kind == PacketKind::VisionLegacy ||
-                             packet.kind == PacketKind::Referee;
-    return frame_input && packet.receive_ns == arrival_ns;
+    return frame_input(packet.kind) && packet.receive_ns == arrival_ns;
 }
 
 }  // namespace

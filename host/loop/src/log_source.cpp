@@ -41,11 +41,6 @@ Classified classify(const log::Record& r) {
     return {};
 }
 
-// Vision and referee packets of one receive time are one arrival (as live: one read's).
-bool frame_input(const Packet& p) {
-    return p.kind == PacketKind::Vision || p.kind == PacketKind::VisionLegacy || p.kind == PacketKind::Referee;
-}
-
 }  // namespace
 
 Result<SourceStatus, SourceError> LogSource::next(Packet& out, int /*wait_ms: a file never waits*/) {
@@ -68,7 +63,9 @@ Result<SourceStatus, SourceError> LogSource::next(Packet& out, int /*wait_ms: a 
     } else {
         after_ = r;
     }
-    const bool joined = ahead_ && frame_input(out) && frame_input(*ahead_) && ahead_->receive_ns == out.receive_ns;
+    // Vision and referee packets of one receive time are one arrival (as live: one read's).
+    const bool joined =
+        ahead_ && frame_input(out.kind) && frame_input(ahead_->kind) && ahead_->receive_ns == out.receive_ns;
     out.arrival = joined ? Arrival::More : Arrival::Last;
     if (clock_ != nullptr) clock_->set(out.receive_ns);
     return SourceStatus::Packet;

@@ -15,6 +15,10 @@ std::string_view name(PacketKind kind) {
     return "?";
 }
 
+bool frame_input(PacketKind kind) {
+    return kind == PacketKind::Vision || kind == PacketKind::VisionLegacy || kind == PacketKind::Referee;
+}
+
 std::string_view name(SourceError e) {
     switch (e) {
         case SourceError::Receive: return "receive";

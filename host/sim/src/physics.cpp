@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -22,7 +23,7 @@ constexpr int kRobot = 4;
 constexpr int kBall = 8;
 
 btScalar s(double v) { return static_cast<btScalar>(v); }
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 }  // namespace
 

@@ -122,6 +122,11 @@ std::optional<KickDirection> BallTracker::kicker_heading(const Track& track) con
     return std::nullopt;
 }
 
+void BallTracker::begin_kick() {
+    challenger_->kick = kick_ = ++kicks_;
+    kick_heading_ = kicker_heading(*main_);
+}
+
 bool BallTracker::kick_sees(const Eigen::Vector2d& z, double t) const {
     // Only a kick shown already: one not shown yet (a small first jump) drew a chip's second
     // camera, which sees the ball rising elsewhere, into a track on the floor (5 m/s at 63
@@ -176,10 +181,7 @@ void BallTracker::challenge(const Eigen::Vector2d& z, double t, bool shown, bool
     if (main_ && main_->filter.vel_mps().norm() < kAtRest_mps && jump > 2.0 * sp && k.vel_mps.norm() > 0.0) {
         // A jump away from the robot, or with none near, begins a kick to fit; one along the
         // robot is more likely noise there, or its dribbler.
-        if (kick) {
-            challenger_->kick = kick_ = ++kicks_;
-            kick_heading_ = kicker_heading(*main_);
-        }
+        if (kick) begin_kick();
         const Eigen::Vector2d u = k.vel_mps.normalized();
         const double across = speed_sigma * std::min(1.0, 2.0 * sp / jump) + 0.1;
         challenger_->filter.set_velocity_covariance(u * u.transpose() * (along_sigma * along_sigma) +
@@ -464,11 +466,8 @@ std::optional<Eigen::Vector2d> BallTracker::process_ground(const vision::Detecti
         if (d <= challenger_->filter.gate_m(t, config_)) {
             // A challenger at a robot whose first jump did not point away from it (noise can turn
             // a small one sideways) is its kick once a detection shows the ball leaving it.
-            if (challenger_->kick == 0 && !challenger_->shown && main_ &&
-                kick_look(*main_, z->pos_m) == KickLook::Away) {
-                challenger_->kick = kick_ = ++kicks_;
-                kick_heading_ = kicker_heading(*main_);
-            }
+            if (challenger_->kick == 0 && !challenger_->shown && main_ && kick_look(*main_, z->pos_m) == KickLook::Away)
+                begin_kick();
             fuse(*challenger_, z->pos_m, t);
             challenger_->shown = true;
             // Born from two detections; a track's replacement needs confirm_updates more.

@@ -6,10 +6,12 @@
 //                 +---- sent commands (latency compensation)
 //
 // One packet at a time (step). A vision packet gives a snapshot; on the tick schedule, once
-// the packets that arrived with it are in too (Packet::arrival), the controller decides, the decision becomes one
-// broadcast command frame (shared/ codec), the sink sends it, and the frame as the robots decode it goes back to the
-// pipeline with its send time. Telemetry packets go into the snapshots. When recording, every packet and every batch
-// sent is written to the SSL log (our own record types for batches and telemetry), so the run replays exactly.
+// the packets that arrived with it are in too (Packet::arrival), the controller decides,
+// the decision becomes one broadcast command frame (shared/ codec), the sink sends it, and
+// the frame as the robots decode it goes back to the pipeline with its send time.
+// Telemetry packets go into the snapshots. When recording, every packet and every batch
+// sent is written to the SSL log (our own record types for batches and telemetry), so the
+// run replays exactly.
 //
 // In replay the log's recorded batches come in as packets right after the vision packet
 // they answered. The batch fed back is then the recorded one, at its recorded send time

@@ -3,10 +3,10 @@
 // own geometry message), referee, type-1 records by their guessed format, and our own
 // records (telemetry received, command batches sent). The index record is counted and
 // skipped, like other types. Each record's receive time is put on the clock before its
-// packet is returned, so in replay the host's clock is the log's. Vision and referee records
-// of one receive time are one arrival (Packet::arrival), as one read of the sockets was. A log that ends early
-// (a recorder killed mid-write) gives what it holds, then a Read error saying where it
-// was cut; `stats().stop` keeps why.
+// packet is returned, so in replay the host's clock is the log's. Vision and referee
+// records of one receive time are one arrival (Packet::arrival), as one read of the
+// sockets was. A log that ends early (a recorder killed mid-write) gives what it holds,
+// then a Read error saying where it was cut; `stats().stop` keeps why.
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -38,6 +38,9 @@ struct Packet {
     Arrival arrival = Arrival::Last;
 };
 
+// Vision or referee: what a frame's arrival is made of (and what a tick waits for).
+[[nodiscard]] bool frame_input(PacketKind kind);
+
 enum class SourceStatus : std::uint8_t {
     Packet,  // `out` holds the next packet
     Idle,    // nothing arrived in the time allowed

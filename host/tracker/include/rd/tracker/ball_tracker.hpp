@@ -91,6 +91,8 @@ class BallTracker {
     [[nodiscard]] KickLook kick_look(const Track& track, const Eigen::Vector2d& z) const;
     // The heading of the robot the ball lies in front of, if one does.
     [[nodiscard]] std::optional<KickDirection> kicker_heading(const Track& track) const;
+    // The challenger begins a kick from the ball lying in the main track (kick_, kick_heading_).
+    void begin_kick();
     // A detection a shown kick's challenger explains better than the ball lying (another
     // camera's view of the kick's first instant): the kick's, not the lying ball's.
     [[nodiscard]] bool kick_sees(const Eigen::Vector2d& z, double t) const;
